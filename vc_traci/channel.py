@@ -1,0 +1,155 @@
+"""Train-to-train (T2T) radio: one FIFO of timestamped packets per predecessor->follower link.
+
+A packet is the predecessor's state Psi_{i-1}(s) = [p, v, a] stamped with its send time s.
+A delay model gives each packet its delivery time; the follower holds the freshest packet
+(largest send time) delivered so far. It decides that its data is stale from the timestamp
+alone: ``age = t - s > stale_after_s``. Nothing else tells it.
+
+All links live in arrays (a ring buffer of ``capacity`` packets per link), so sending and
+receiving for every follower is one numpy operation.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import NamedTuple
+
+import numpy as np
+
+from .errors import ConfigError
+
+_TIME_EPS = 1e-9  # s; steps are k * dt in floating point
+
+
+@dataclass(frozen=True)
+class DelayEpisode:
+    """One delay episode (9) on one link: from t' = ``start_s`` packets are delayed by ``tau_s``
+    until the communication module clears the delay at t'' = ``end_s``.
+
+    Received state: Psi(t') on [t', t'+tau), Psi(t - tau) on [t'+tau, t''), Psi(t) from t''.
+    Equivalently a packet sent at s in (t', t'') is delivered at min(s + tau, t'').
+    """
+
+    link: int
+    start_s: float
+    tau_s: float
+    end_s: float
+
+    def __post_init__(self) -> None:
+        for name in ("start_s", "tau_s", "end_s"):
+            value = getattr(self, name)
+            if not isinstance(value, (int, float)) or not math.isfinite(value):
+                raise ConfigError(name, f"must be a finite number, got {value!r}")
+        if not isinstance(self.link, (int, np.integer)) or self.link < 0:
+            raise ConfigError("link", f"must be a link index >= 0, got {self.link!r}")
+        if self.tau_s < 0:
+            raise ConfigError("tau_s", f"must be >= 0, got {self.tau_s!r}")
+        if self.end_s <= self.start_s + self.tau_s:
+            # (9) assumes t'' > t' + tau.
+            raise ConfigError(
+                "end_s", f"must be > start_s + tau_s = {self.start_s + self.tau_s} (t'' > t' + tau)"
+            )
+
+
+class DelayEpisodes:
+    """Delay model made of any number of :class:`DelayEpisode` (overlaps take the larger delay)."""
+
+    def __init__(self, episodes=()):
+        self.episodes = tuple(episodes)
+        self._link = np.array([e.link for e in self.episodes], dtype=int)
+        self._start = np.array([e.start_s for e in self.episodes], dtype=float)
+        self._tau = np.array([e.tau_s for e in self.episodes], dtype=float)
+        self._end = np.array([e.end_s for e in self.episodes], dtype=float)
+
+    @property
+    def max_delay_s(self) -> float:
+        return float(self._tau.max()) if len(self.episodes) else 0.0
+
+    def delivery_time(self, send_s: float, n_links: int) -> np.ndarray:
+        """Delivery time of the packet every link sends at ``send_s``."""
+        deliver = np.full(n_links, float(send_s))
+        if len(self.episodes):
+            active = (send_s > self._start + _TIME_EPS) & (send_s < self._end - _TIME_EPS)
+            active &= self._link < n_links
+            if active.any():
+                late = np.minimum(send_s + self._tau[active], self._end[active])
+                np.maximum.at(deliver, self._link[active], late)
+        return deliver
+
+
+class Received(NamedTuple):
+    """What each follower holds from its predecessor (arrays over links)."""
+
+    position_m: np.ndarray
+    speed_mps: np.ndarray
+    accel_mps2: np.ndarray
+    sent_s: np.ndarray
+    stale: np.ndarray  # the follower's own decision from the timestamps
+
+
+class T2TChannel:
+    """Batched FIFO channels for ``n_links`` predecessor->follower links."""
+
+    def __init__(
+        self,
+        n_links: int,
+        dt_s: float,
+        delays: DelayEpisodes | None = None,
+        stale_after_s: float | None = None,
+    ):
+        if dt_s <= 0:
+            raise ConfigError("step_length_s", f"must be > 0, got {dt_s!r}")
+        self.dt_s = float(dt_s)
+        self.delays = delays if delays is not None else DelayEpisodes()
+        # A fresh packet is sent at this very step (age 0); anything older than half a step is
+        # stale. Larger thresholds tolerate nominal latency.
+        self.stale_after_s = 0.5 * dt_s if stale_after_s is None else float(stale_after_s)
+        # A packet can wait max_delay; the ring must hold every packet still in flight.
+        self.capacity = int(math.floor(self.delays.max_delay_s / dt_s + _TIME_EPS)) + 2
+        self.n_links = 0
+        shape = (self.capacity, 0)
+        self._buf = np.zeros((4,) + shape)  # p, v, a, sent
+        self._deliver = np.full(shape, np.inf)
+        self._head = 0
+        self._held = np.full((4, 0), np.nan)
+        self._held[3] = -np.inf
+        self.resize(np.arange(0), n_links)
+
+    def resize(self, keep: np.ndarray, n_new: int) -> None:
+        """Keep the links ``keep`` (in that order) and append ``n_new`` empty ones."""
+        keep = np.asarray(keep, dtype=int)
+        buf = np.zeros((4, self.capacity, n_new))
+        buf[3] = -np.inf
+        self._buf = np.concatenate([self._buf[:, :, keep], buf], axis=2)
+        self._deliver = np.concatenate(
+            [self._deliver[:, keep], np.full((self.capacity, n_new), np.inf)], axis=1
+        )
+        held = np.full((4, n_new), np.nan)
+        held[3] = -np.inf
+        self._held = np.concatenate([self._held[:, keep], held], axis=1)
+        self.n_links = len(keep) + n_new
+
+    def send(self, t_s: float, position_m, speed_mps, accel_mps2) -> None:
+        """Every predecessor sends its state at time ``t_s`` on its link."""
+        row = self._head % self.capacity
+        self._head += 1
+        self._buf[0, row] = position_m
+        self._buf[1, row] = speed_mps
+        self._buf[2, row] = accel_mps2
+        self._buf[3, row] = t_s
+        self._deliver[row] = self.delays.delivery_time(t_s, self.n_links)
+
+    def receive(self, t_s: float) -> Received:
+        """Deliver every packet due by ``t_s``; each follower keeps the freshest one."""
+        due = self._deliver <= t_s + _TIME_EPS
+        sent = np.where(due, self._buf[3], -np.inf)
+        row = np.argmax(sent, axis=0)
+        cols = np.arange(self.n_links)
+        best_sent = sent[row, cols]
+        newer = best_sent > self._held[3]
+        if newer.any():
+            self._held[:, newer] = self._buf[:, row[newer], cols[newer]]
+        held = self._held
+        stale = (t_s - held[3]) > self.stale_after_s
+        return Received(held[0].copy(), held[1].copy(), held[2].copy(), held[3].copy(), stale)

@@ -1,0 +1,146 @@
+"""One batched control step of every VC follower: received data -> force u (Algorithm, lines 4-7).
+
+Pure numpy, no SUMO: the standalone simulator and the SUMO plugin call the same
+:meth:`FollowerController.step`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, fields
+from typing import NamedTuple
+
+import numpy as np
+
+from . import barriers, qp, reference, spacing, train
+from .barriers import ClassK
+from .errors import ConfigError
+
+
+@dataclass(frozen=True)
+class ControllerParams:
+    """Controller parameters (paper, Section IV defaults).
+
+    d0_m: standstill margin d0 [m]; eps_c_s: convergence time eps_c [s]; cost_weight: H in (22);
+    class_k: alpha in (17)/(19); backend: ``exact`` or ``osqp``.
+    """
+
+    d0_m: float = 10.0
+    eps_c_s: float = 5.0
+    cost_weight: float = 1.0
+    class_k: ClassK = field(default_factory=ClassK)
+    backend: str = "exact"
+
+    def __post_init__(self) -> None:
+        for name in ("d0_m", "eps_c_s", "cost_weight"):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, (int, float)):
+                raise ConfigError(name, f"must be a number, got {value!r}")
+            if not (math.isfinite(value) and value > 0):
+                raise ConfigError(name, f"must be a finite number > 0, got {value!r}")
+        if self.backend not in qp.BACKENDS:
+            raise ConfigError("backend", f"must be one of {qp.BACKENDS}, got {self.backend!r}")
+
+    @classmethod
+    def from_mapping(
+        cls, data: dict, source: str | None = None, prefix: str = ""
+    ) -> ControllerParams:
+        data = dict(data)
+        known = {f.name for f in fields(cls)} | {"class_k_gain"}
+        for key in data:
+            if key not in known:
+                raise ConfigError(
+                    f"{prefix}{key}",
+                    f"unknown controller parameter (known: {sorted(known)})",
+                    source,
+                )
+        try:
+            kind = data.pop("class_k", "square")
+            gain = data.pop("class_k_gain", 1.0)
+            return cls(class_k=ClassK(kind, gain), **data)
+        except ConfigError as err:
+            raise ConfigError(f"{prefix}{err.field}", err.problem, source) from None
+
+
+class ControlOutput(NamedTuple):
+    """Per follower: the force to apply and what led to it (all [N] unless noted)."""
+
+    force_n: np.ndarray
+    force_ref_n: np.ndarray
+    feasible: np.ndarray
+    ub_rbd_n: np.ndarray  # bound from (18)
+    ub_standstill_n: np.ndarray  # bound from (21)
+
+
+class FollowerController:
+    """The HOCBF follower controller for a batch of followers.
+
+    ``followers`` holds each follower's parameters; ``pred_length_m`` and ``pred_emergency_brake``
+    the predecessor's L_{i-1} and EB_{i-1} (known to the follower from the convoy's formation).
+    """
+
+    def __init__(
+        self,
+        params: ControllerParams,
+        followers: train.TrainArrays,
+        pred_length_m,
+        pred_emergency_brake,
+    ):
+        self.params = params
+        self.backend = qp.make_backend(params.backend, len(followers), params.cost_weight)
+        self.set_followers(followers, pred_length_m, pred_emergency_brake)
+
+    def set_followers(
+        self, followers: train.TrainArrays, pred_length_m, pred_emergency_brake
+    ) -> None:
+        self.followers = followers
+        self.pred_length_m = np.asarray(pred_length_m, dtype=float)
+        self.pred_emergency_brake = np.asarray(pred_emergency_brake, dtype=float)
+        self.force_min_n, self.force_max_n = train.force_limits(followers)
+
+    def step(
+        self, position_m, speed_mps, pred_position_m, pred_speed_mps, pred_accel_mps2, stale
+    ) -> ControlOutput:
+        """Compute u for every follower from its own state and the predecessor data it received.
+
+        Reference (11)-(13) from the received data, HOCBF bounds (18) and (21) with the
+        delay-aware distance d_hat = p_hat_{i-1} - p_i - L_{i-1}, then the QP (22).
+        """
+        p = self.params
+        f = self.followers
+        r = train.resistance(speed_mps, f)
+        gap_rx = spacing.gap(pred_position_m, position_m, self.pred_length_m)
+        theta_rx = spacing.braking_difference(
+            speed_mps, pred_speed_mps, f.service_brake, self.pred_emergency_brake
+        )
+        deviation = spacing.spacing_deviation(gap_rx, np.maximum(theta_rx, 0.0) + p.d0_m)
+        a_nominal = reference.reference_acceleration(
+            deviation, pred_speed_mps, speed_mps, pred_accel_mps2, p.eps_c_s
+        )
+        a_ref = reference.delay_aware_acceleration(
+            a_nominal, stale, pred_accel_mps2, f.service_brake
+        )
+        force_ref = reference.reference_force(
+            a_ref, r, f.mass_kg, self.force_min_n, self.force_max_n
+        )
+
+        b1 = barriers.barrier_b1(gap_rx, theta_rx, p.d0_m)
+        b2 = barriers.barrier_b2(gap_rx, p.d0_m)
+        ub_rbd, _, _ = barriers.rbd_barrier_bound(
+            b1,
+            speed_mps,
+            r,
+            f.mass_kg,
+            f.service_brake,
+            pred_speed_mps,
+            pred_accel_mps2,
+            self.pred_emergency_brake,
+            p.class_k,
+        )
+        ub_standstill = barriers.standstill_barrier_bound(
+            b2, speed_mps, r, f.mass_kg, pred_speed_mps, pred_accel_mps2, p.class_k
+        )
+        sol = self.backend.solve(
+            force_ref, self.force_min_n, self.force_max_n, ub_rbd, ub_standstill, f.mass_kg
+        )
+        return ControlOutput(sol.force_n, force_ref, sol.feasible, ub_rbd, ub_standstill)
