@@ -77,6 +77,7 @@ def rbd_barrier_bound(
     h = (r / (M SB) - 1) v_i + (a_{i-1} / EB_{i-1} + 1) v_{i-1} + alpha(b1).
     For v_i > 0 the bound is h / g; at v_i = 0 the constraint has no u term and holds
     (ub = +inf) or fails for every u (ub = -inf) depending on the sign of h.
+    Works on arrays (one entry per follower).
     Returns ``(ub_n, g, h)`` so callers can check the constraint itself.
     """
     g = follower_speed_mps / (mass_kg * service_brake)
@@ -85,8 +86,10 @@ def rbd_barrier_bound(
         + (pred_accel_mps2 / pred_emergency_brake + 1.0) * pred_speed_mps
         + alpha.alpha(b1)
     )
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        ub = np.where(g > 0.0, h / np.where(g > 0.0, g, 1.0), np.where(h >= 0.0, np.inf, -np.inf))
+    # g below 1e-12 (v below ~1e-6 m/s) counts as standstill; it also keeps h / g finite.
+    moving = g > 1e-12
+    ub = np.where(h >= 0.0, np.inf, -np.inf)
+    np.divide(h, g, out=ub, where=moving)
     return ub, g, h
 
 

@@ -61,6 +61,7 @@ class DelayEpisodes:
         self._start = np.array([e.start_s for e in self.episodes], dtype=float)
         self._tau = np.array([e.tau_s for e in self.episodes], dtype=float)
         self._end = np.array([e.end_s for e in self.episodes], dtype=float)
+        self._window = (self._start.min(), self._end.max()) if len(self.episodes) else (0.0, -1.0)
 
     @property
     def max_delay_s(self) -> float:
@@ -69,7 +70,7 @@ class DelayEpisodes:
     def delivery_time(self, send_s: float, n_links: int) -> np.ndarray:
         """Delivery time of the packet every link sends at ``send_s``."""
         deliver = np.full(n_links, float(send_s))
-        if len(self.episodes):
+        if self._window[0] < send_s < self._window[1]:
             active = (send_s > self._start + _TIME_EPS) & (send_s < self._end - _TIME_EPS)
             active &= self._link < n_links
             if active.any():
@@ -112,6 +113,7 @@ class T2TChannel:
         self._buf = np.zeros((4,) + shape)  # p, v, a, sent
         self._deliver = np.full(shape, np.inf)
         self._head = 0
+        self._in_flight_until = -np.inf  # latest delivery time of a packet not yet due
         self._held = np.full((4, 0), np.nan)
         self._held[3] = -np.inf
         self.resize(np.arange(0), n_links)
@@ -138,10 +140,20 @@ class T2TChannel:
         self._buf[1, row] = speed_mps
         self._buf[2, row] = accel_mps2
         self._buf[3, row] = t_s
-        self._deliver[row] = self.delays.delivery_time(t_s, self.n_links)
+        deliver = self.delays.delivery_time(t_s, self.n_links)
+        self._deliver[row] = deliver
+        late = deliver > t_s + _TIME_EPS
+        if late.any():
+            self._in_flight_until = max(self._in_flight_until, float(deliver[late].max()))
 
     def receive(self, t_s: float) -> Received:
         """Deliver every packet due by ``t_s``; each follower keeps the freshest one."""
+        if t_s + _TIME_EPS >= self._in_flight_until and self._head:
+            # Nothing in flight: the packet just sent is the freshest on every link.
+            row = (self._head - 1) % self.capacity
+            sent_now = self._deliver[row] <= t_s + _TIME_EPS
+            self._held[:, sent_now] = self._buf[:, row, sent_now]
+            return self._received(t_s)
         due = self._deliver <= t_s + _TIME_EPS
         sent = np.where(due, self._buf[3], -np.inf)
         row = np.argmax(sent, axis=0)
@@ -150,6 +162,9 @@ class T2TChannel:
         newer = best_sent > self._held[3]
         if newer.any():
             self._held[:, newer] = self._buf[:, row[newer], cols[newer]]
+        return self._received(t_s)
+
+    def _received(self, t_s: float) -> Received:
         held = self._held
         stale = (t_s - held[3]) > self.stale_after_s
         return Received(held[0].copy(), held[1].copy(), held[2].copy(), held[3].copy(), stale)

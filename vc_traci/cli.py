@@ -58,12 +58,56 @@ def _cmd_bench(args) -> int:
     return 0
 
 
+def _cmd_run(args) -> int:
+    from .config import load_scenario
+    from .sumo.runner import format_summary, run_scenario
+
+    scenario = load_scenario(args.scenario)
+    result = run_scenario(
+        scenario, args.out, vc=not args.no_vc, gui=args.gui, progress=not args.no_progress
+    )
+    print(format_summary(result.summary))
+    print(f"outputs in {result.out_dir}")
+    return 0
+
+
+def _cmd_bench_run(args) -> int:
+    from .bench_sumo import format_ratio, run_ratio_bench
+
+    result = run_ratio_bench(args.scenario, repeats=args.repeats, end_s=args.end)
+    print(format_ratio(result))
+    if args.json:
+        import json
+
+        print(json.dumps(result))
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="python -m vc_traci",
         description="Virtually coupled trains under a HOCBF controller, with Eclipse SUMO.",
     )
     sub = parser.add_subparsers(dest="command", required=True)
+
+    p = sub.add_parser("run", help="simulate a SUMO scenario folder with VC convoys")
+    p.add_argument("scenario", help="scenario folder (with a .sumocfg and vc.toml) or its vc.toml")
+    p.add_argument("--out", help="output folder (default: a new timestamped folder under runs/)")
+    p.add_argument(
+        "--no-vc",
+        action="store_true",
+        help="baseline: every train, followers included, under SUMO's Rail model",
+    )
+    p.add_argument("--gui", action="store_true", help="run in sumo-gui (through traci)")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.set_defaults(func=_cmd_run)
+
+    p = sub.add_parser("bench-run", help="wall time of a VC run vs --no-vc, alternating, as ratio")
+    p.add_argument("scenario", nargs="?", default="sumo_scenarios/metro_line")
+    p.add_argument("--repeats", type=int, default=3, help="pairs of runs (default 3)")
+    p.add_argument("--end", type=float, help="simulate only until this time [s]")
+    p.add_argument("--json", action="store_true", help="print a JSON line last")
+    p.set_defaults(func=_cmd_bench_run)
 
     p = sub.add_parser("paper", help="reproduce the paper's case study (nominal and delay)")
     p.add_argument("--out", required=True, help="output folder")

@@ -16,13 +16,17 @@ from . import barriers, qp, reference, spacing, train
 from .barriers import ClassK
 from .errors import ConfigError
 
+INFEASIBLE_BRAKING = ("full", "emergency")
+
 
 @dataclass(frozen=True)
 class ControllerParams:
     """Controller parameters (paper, Section IV defaults).
 
     d0_m: standstill margin d0 [m]; eps_c_s: convergence time eps_c [s]; cost_weight: H in (22);
-    class_k: alpha in (17)/(19); backend: ``exact`` or ``osqp``.
+    class_k: alpha in (17)/(19); backend: ``exact`` or ``osqp``; infeasible_braking: what an
+    infeasible follower applies, ``full`` (-M B, the mechanical limit (3)) or ``emergency``
+    (deceleration EB_i, u = max(-M B, r - M EB_i)): the rate its own follower's RBD (6) assumes.
     """
 
     d0_m: float = 10.0
@@ -30,6 +34,7 @@ class ControllerParams:
     cost_weight: float = 1.0
     class_k: ClassK = field(default_factory=ClassK)
     backend: str = "exact"
+    infeasible_braking: str = "full"
 
     def __post_init__(self) -> None:
         for name in ("d0_m", "eps_c_s", "cost_weight"):
@@ -38,6 +43,11 @@ class ControllerParams:
                 raise ConfigError(name, f"must be a number, got {value!r}")
             if not (math.isfinite(value) and value > 0):
                 raise ConfigError(name, f"must be a finite number > 0, got {value!r}")
+        if self.infeasible_braking not in INFEASIBLE_BRAKING:
+            raise ConfigError(
+                "infeasible_braking",
+                f"must be one of {INFEASIBLE_BRAKING}, got {self.infeasible_braking!r}",
+            )
         if self.backend not in qp.BACKENDS:
             raise ConfigError("backend", f"must be one of {qp.BACKENDS}, got {self.backend!r}")
 
@@ -99,16 +109,36 @@ class FollowerController:
         self.force_min_n, self.force_max_n = train.force_limits(followers)
 
     def step(
-        self, position_m, speed_mps, pred_position_m, pred_speed_mps, pred_accel_mps2, stale
+        self,
+        position_m,
+        speed_mps,
+        pred_position_m,
+        pred_speed_mps,
+        pred_accel_mps2,
+        stale,
+        speed_limit_mps=None,
+        dt_s: float | None = None,
     ) -> ControlOutput:
         """Compute u for every follower from its own state and the predecessor data it received.
 
         Reference (11)-(13) from the received data, HOCBF bounds (18) and (21) with the
         delay-aware distance d_hat = p_hat_{i-1} - p_i - L_{i-1}, then the QP (22).
+
+        ``speed_limit_mps`` (with the step ``dt_s``), where given, tightens the traction limit of
+        (3) for this step so that the Euler step ends at or below the limit: u <= r + M (v_lim - v)
+        / dt, but never asking for more than service braking (u >= r - M SB): a train entering a
+        lower limit too fast brakes at SB like an overspeed supervision would, not harder, because
+        its own follower's RBD assumes it brakes at most at EB. A speed limit alone never makes the
+        QP infeasible.
         """
         p = self.params
         f = self.followers
         r = train.resistance(speed_mps, f)
+        force_max = self.force_max_n
+        if speed_limit_mps is not None:
+            cap = r + f.mass_kg * (speed_limit_mps - speed_mps) / dt_s
+            floor = np.maximum(self.force_min_n, r - f.mass_kg * f.service_brake)
+            force_max = np.clip(cap, floor, self.force_max_n)
         gap_rx = spacing.gap(pred_position_m, position_m, self.pred_length_m)
         theta_rx = spacing.braking_difference(
             speed_mps, pred_speed_mps, f.service_brake, self.pred_emergency_brake
@@ -120,9 +150,7 @@ class FollowerController:
         a_ref = reference.delay_aware_acceleration(
             a_nominal, stale, pred_accel_mps2, f.service_brake
         )
-        force_ref = reference.reference_force(
-            a_ref, r, f.mass_kg, self.force_min_n, self.force_max_n
-        )
+        force_ref = reference.reference_force(a_ref, r, f.mass_kg, self.force_min_n, force_max)
 
         b1 = barriers.barrier_b1(gap_rx, theta_rx, p.d0_m)
         b2 = barriers.barrier_b2(gap_rx, p.d0_m)
@@ -141,6 +169,10 @@ class FollowerController:
             b2, speed_mps, r, f.mass_kg, pred_speed_mps, pred_accel_mps2, p.class_k
         )
         sol = self.backend.solve(
-            force_ref, self.force_min_n, self.force_max_n, ub_rbd, ub_standstill, f.mass_kg
+            force_ref, self.force_min_n, force_max, ub_rbd, ub_standstill, f.mass_kg
         )
-        return ControlOutput(sol.force_n, force_ref, sol.feasible, ub_rbd, ub_standstill)
+        force = sol.force_n
+        if p.infeasible_braking == "emergency":
+            emergency = np.maximum(self.force_min_n, r - f.mass_kg * f.emergency_brake)
+            force = np.where(sol.feasible, force, emergency)
+        return ControlOutput(force, force_ref, sol.feasible, ub_rbd, ub_standstill)

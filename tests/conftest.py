@@ -1,0 +1,81 @@
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+METRO = ROOT / "sumo_scenarios" / "metro_line"
+
+STRAIGHT_NODES = """<nodes>
+  <node id="A" x="0" y="0"/>
+  <node id="B" x="6000" y="0"/>
+</nodes>"""
+STRAIGHT_EDGES = """<edges>
+  <edge id="track" from="A" to="B" numLanes="1" speed="30" allow="subway"/>
+</edges>"""
+STRAIGHT_ROUTES = """<routes>
+  <vType id="metro" vClass="subway" length="100" minGap="10" maxSpeed="30" decel="1.5"
+         emergencyDecel="1.8" sigma="0" carFollowModel="Rail" trainType="custom" mass="383000"
+         massFactor="1" maxTraction="766.0" maxPower="30000" resCoef_constant="4.50408"
+         resCoef_linear="0.29726928" resCoef_quadratic="0.006128"/>
+  <route id="r" edges="track"/>
+  <vehicle id="t.0" type="metro" route="r" depart="0" departPos="420" departSpeed="0"/>
+  <vehicle id="t.1" type="metro" route="r" depart="0" departPos="310" departSpeed="0"
+           insertionChecks="none"/>
+  <vehicle id="t.2" type="metro" route="r" depart="0" departPos="200" departSpeed="0"
+           insertionChecks="none"/>
+</routes>"""
+STRAIGHT_CFG = """<configuration>
+  <input><net-file value="straight.net.xml"/><route-files value="straight.rou.xml"/></input>
+  <time><begin value="0"/><end value="400"/></time>
+  <processing><collision.mingap-factor value="0"/></processing>
+  <report><no-step-log value="true"/></report>
+</configuration>"""
+STRAIGHT_VC = """sumocfg = "straight.sumocfg"
+step_length_s = 0.02
+[controller]
+d0_m = 10.0
+eps_c_s = 5.0
+[convoys]
+explicit = [["t.0", "t.1", "t.2"]]
+"""
+
+
+@pytest.fixture(scope="session")
+def straight_scenario(tmp_path_factory) -> Path:
+    """A 6 km straight track with a 3-train convoy, its net built by the wheel's netconvert."""
+    import sumolib
+
+    from vc_traci.sumo.connection import ensure_sumo_home
+
+    ensure_sumo_home()
+    d = tmp_path_factory.mktemp("straight")
+    (d / "straight.nod.xml").write_text(STRAIGHT_NODES)
+    (d / "straight.edg.xml").write_text(STRAIGHT_EDGES)
+    subprocess.run(
+        [
+            sumolib.checkBinary("netconvert"),
+            "-n",
+            "straight.nod.xml",
+            "-e",
+            "straight.edg.xml",
+            "-o",
+            "straight.net.xml",
+        ],
+        cwd=d,
+        check=True,
+        capture_output=True,
+    )
+    (d / "straight.rou.xml").write_text(STRAIGHT_ROUTES)
+    (d / "straight.sumocfg").write_text(STRAIGHT_CFG)
+    (d / "vc.toml").write_text(STRAIGHT_VC)
+    return d
+
+
+@pytest.fixture
+def metro_copy(tmp_path) -> Path:
+    """A private copy of the metro_line scenario to break in tests."""
+    dst = tmp_path / "metro_line"
+    shutil.copytree(METRO, dst)
+    return dst

@@ -1,0 +1,74 @@
+"""The run command on the metro_line scenario (shortened), VC and --no-vc, with real libsumo."""
+
+import json
+import re
+
+import pandas as pd
+
+from vc_traci.cli import main
+
+
+def shorten(folder, end_s):
+    toml = folder / "vc.toml"
+    toml.write_text(
+        re.sub(
+            r"(?m)^trajectory_every_s.*$",
+            f"trajectory_every_s = 1.0\nend_s = {end_s}",
+            toml.read_text(),
+        )
+    )
+
+
+def test_vc_run_outputs(metro_copy, tmp_path, capsys):
+    shorten(metro_copy, 700.0)
+    out = tmp_path / "out"
+    assert main(["run", str(metro_copy), "--out", str(out), "--no-progress"]) == 0
+    table = capsys.readouterr().out
+    assert "S01" in table and "collisions 0" in table
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["collisions"] == 0
+    assert summary["min_rbd_margin_m"] >= -1.0
+    assert summary["followers"] == 24
+    assert summary["sim_s"] >= 700.0 - 1e-6
+    stations = {s["station"] for s in summary["stations"]}
+    assert {"S01", "S02", "S03"} <= stations
+    traj = pd.read_csv(out / "trajectory.csv")
+    for col in (
+        "time",
+        "train",
+        "position",
+        "speed",
+        "gap",
+        "safe_gap",
+        "pred_position_rx",
+        "delayed",
+        "feasible",
+        "edge",
+        "lane_pos",
+    ):
+        assert col in traj.columns
+    followers = traj[traj.train.str.endswith((".1", ".2"))]
+    assert followers["force_ref"].notna().all()
+    st = pd.read_csv(out / "stations.csv")
+    assert list(st.columns) == ["station", "train", "convoy", "arrival", "departure", "dwell"]
+    # Followers dwell because their predecessor dwells: every train of c00 stops at S02.
+    s02 = st[(st.station == "S02") & (st.convoy == "c00.0")]
+    assert set(s02.train) == {"c00.0", "c00.1", "c00.2"}
+    assert (s02.dwell > 10).all()
+    hw = pd.read_csv(out / "headways.csv")
+    assert list(hw.columns) == ["station", "train", "predecessor", "headway_s"]
+    assert (hw.headway_s > 0).all()
+    assert (out / "sumo" / "stops.xml").exists() and (out / "sumo" / "collisions.xml").exists()
+
+
+def test_no_vc_baseline_leaves_every_train_to_sumo(metro_copy, tmp_path, capsys):
+    shorten(metro_copy, 400.0)
+    out = tmp_path / "base"
+    assert main(["run", str(metro_copy), "--out", str(out), "--no-vc", "--no-progress"]) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["mode"] == "sumo_rail" and summary["followers"] == 0
+    assert summary["collisions"] == 0 and summary["infeasible_steps"] == 0
+    hw = pd.read_csv(out / "headways.csv")
+    # Fixed block: followers of one convoy are a block apart, far more than under VC.
+    s02 = hw[hw.station == "S02"]
+    assert s02.headway_s.min() > 30.0

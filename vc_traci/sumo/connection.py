@@ -1,0 +1,55 @@
+"""libsumo or traci, chosen in one place; SUMO binaries from the eclipse-sumo wheel."""
+
+from __future__ import annotations
+
+import os
+
+from ..errors import VcTraciError
+
+
+class SumoError(VcTraciError):
+    """SUMO refused the scenario or stopped with an error."""
+
+
+def ensure_sumo_home() -> None:
+    """Point SUMO_HOME at the eclipse-sumo wheel if unset (only silences SUMO's warnings)."""
+    if not os.environ.get("SUMO_HOME"):
+        try:
+            import sumo
+
+            os.environ["SUMO_HOME"] = sumo.SUMO_HOME
+        except ImportError:  # a system SUMO may still be on PATH
+            pass
+
+
+def sumo_binary(gui: bool = False) -> str:
+    import sumolib
+
+    ensure_sumo_home()
+    return sumolib.checkBinary("sumo-gui" if gui else "sumo")
+
+
+def api_module(gui: bool = False):
+    """libsumo (in-process, fast) for batch runs; traci (socket) for sumo-gui."""
+    if gui:
+        import traci
+
+        return traci
+    import libsumo
+
+    return libsumo
+
+
+def sumo_errors(api) -> tuple[type[BaseException], ...]:
+    """The exception types ``api`` raises for SUMO errors."""
+    return (api.TraCIException, api.FatalTraCIError)
+
+
+def start(args: list[str], gui: bool = False):
+    """Start SUMO with ``args`` (without the binary); return the API module to drive it."""
+    api = api_module(gui)
+    try:
+        api.start([sumo_binary(gui), *args])
+    except sumo_errors(api) as err:
+        raise SumoError(f"SUMO could not start: {str(err).strip() or type(err).__name__}") from None
+    return api

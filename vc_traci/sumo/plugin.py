@@ -1,0 +1,247 @@
+"""VirtualCouplingListener: hands convoy followers to the HOCBF controller inside SUMO.
+
+Usable in any libsumo/TraCI script, as SUMO's platooning plugin simpla is::
+
+    import libsumo as traci                     # or: import traci
+    from vc_traci.config import load_scenario
+    from vc_traci.sumo.plugin import VirtualCouplingListener
+
+    traci.start(["sumo", "-c", "metro.sumocfg"])
+    vc = VirtualCouplingListener(traci, load_scenario("sumo_scenarios/metro_line"))
+    traci.addStepListener(vc)
+    while traci.simulation.getMinExpectedNumber() > 0:
+        traci.simulationStep()                  # vc.step runs after every step
+
+Each step, after SUMO has moved: read every tracked vehicle through subscriptions, send each
+predecessor's packet (p, v, a) through the T2T channel, solve all followers' QPs in one batch,
+integrate the force through the Davis model (1)-(2) with SUMO's Euler update and command the
+new speed with ``setSpeed`` under speed mode 0 (every check off: SUMO then applies exactly the
+commanded speed in the next step, ignoring signals, leaders and stops). Leaders stay with SUMO
+(Rail model, stops, signals). A follower whose predecessor has left the network follows a
+virtual stopped train just beyond the end of its route, so it runs out and leaves too.
+"""
+
+from __future__ import annotations
+
+import logging
+
+import numpy as np
+from traci.step import StepListener
+
+from .. import spacing, train
+from ..channel import DelayEpisode, DelayEpisodes, T2TChannel
+from ..config import Scenario
+from ..controller import ControlOutput, FollowerController
+from ..errors import ConfigError
+from .routes import RouteGeometry
+
+_log = logging.getLogger(__name__)
+
+SPEED_MODE_COMMANDED = (
+    0  # bits 0-4 off: no safe speed, accel/decel limits, right of way, red lights
+)
+VIRTUAL_STOP_MARGIN_M = 1.0  # virtual stopped predecessor's rear: d0 + this beyond the route end
+
+
+class VirtualCouplingListener(StepListener):
+    """A TraCI step listener running every VC follower of ``scenario`` in one batch.
+
+    With ``control=False`` it only tracks vehicles (the ``--no-vc`` baseline uses the same
+    reads, so timings compare like with like).
+    """
+
+    def __init__(self, api, scenario: Scenario, control: bool = True):
+        super().__init__()
+        self.api = api
+        self.scenario = scenario
+        self.control = control
+        self.dt_s = api.simulation.getDeltaT()
+        self.geometry = RouteGeometry(api)
+        self._c = api.constants if hasattr(api, "constants") else __import__("traci").constants
+        self._vars = [
+            self._c.VAR_SPEED,
+            self._c.VAR_DISTANCE,
+            self._c.VAR_ACCELERATION,
+            self._c.VAR_ROAD_ID,
+            self._c.VAR_LANEPOSITION,
+            self._c.VAR_ALLOWED_SPEED,
+        ]
+        self.predecessor_of = scenario.predecessor
+        self.params = scenario.train
+        self._train_arrays = train.TrainArrays.stack([self.params])
+        # Tracked vehicles (all on the network) and their static data.
+        self.ids: list[str] = []
+        self.base_m: dict[str, float] = {}  # depart lane position
+        self.max_speed: dict[str, float] = {}  # vType maxSpeed [m/s]
+        self.route_info: dict[str, dict] = {}
+        # Followers under control, in link order.
+        self.followers: list[str] = []
+        self.handed_over: set[str] = set()
+        episodes = [DelayEpisode(0, d.start_s, d.tau_s, d.end_s) for d in scenario.delays]
+        self.channel = T2TChannel(0, self.dt_s, DelayEpisodes(episodes))
+        self.controller = FollowerController(
+            scenario.controller, train.TrainArrays.stack([]), [], []
+        )
+        self.membership_version = 0
+        self.last_output: ControlOutput | None = None
+        self.last_rx = None
+        self.infeasible_steps = 0
+        self.time_s = 0.0
+        self._rebuild_arrays()
+
+    # --- membership -----------------------------------------------------------------------
+    def _on_departed(self, vid: str) -> None:
+        api = self.api
+        api.vehicle.subscribe(vid, self._vars)
+        self.ids.append(vid)
+        self.base_m[vid] = api.vehicle.getLanePosition(vid)
+        self.max_speed[vid] = api.vehicle.getMaxSpeed(vid)
+        self.route_info[vid] = self.geometry.route(tuple(api.vehicle.getRoute(vid)))
+        if self.control and vid in self.predecessor_of:
+            length = api.vehicle.getLength(vid)
+            if abs(length - self.params.length_m) > 1e-6:
+                raise ConfigError(
+                    "train.length_m",
+                    f"{self.params.length_m} m but SUMO's vehicle {vid!r} is {length} m long",
+                    str(self.scenario.config_file),
+                )
+            # Speed mode 0: SUMO applies the commanded speed exactly; its stops would override
+            # setSpeed (it brakes a train flagged at a stop), so the controller owns dwelling.
+            api.vehicle.setSpeedMode(vid, SPEED_MODE_COMMANDED)
+            while api.vehicle.getStops(vid):
+                api.vehicle.replaceStop(vid, 0, "")
+            self.handed_over.add(vid)
+
+    def _rebuild_arrays(self) -> None:
+        """Recompute row indices after vehicles came or went (rare; not per step)."""
+        self.row_of = {v: i for i, v in enumerate(self.ids)}
+        self.base = np.array([self.base_m[v] for v in self.ids], dtype=float)
+        old = {f: i for i, f in enumerate(self.followers)}
+        new_followers = [v for v in self.ids if v in self.handed_over]
+        keep = [f for f in new_followers if f in old]
+        added = [f for f in new_followers if f not in old]
+        self.channel.resize(np.array([old[f] for f in keep], dtype=int), len(added))
+        self.followers = keep + added
+        link_of = {f: j for j, f in enumerate(self.followers)}
+        self.channel.delays = DelayEpisodes(
+            [
+                DelayEpisode(link_of[d.follower], d.start_s, d.tau_s, d.end_s)
+                for d in self.scenario.delays
+                if d.follower in link_of
+            ]
+        )
+        n = len(self.followers)
+        self.follower_max_speed = np.array([self.max_speed[f] for f in self.followers], float)
+        self.f_rows = np.array([self.row_of[f] for f in self.followers], dtype=int)
+        self.p_rows = np.array(
+            [self.row_of.get(self.predecessor_of[f], -1) for f in self.followers], dtype=int
+        )
+        self._all_real = bool(np.all(self.p_rows >= 0)) and len(self.ids) > 0
+        # Virtual stopped predecessor beyond the route end, for followers whose one has left.
+        self.virtual_front = np.array(
+            [
+                self.route_info[f]["end"]
+                + self.scenario.controller.d0_m
+                + VIRTUAL_STOP_MARGIN_M
+                + self.params.length_m
+                for f in self.followers
+            ],
+            dtype=float,
+        )
+        self.follower_params = self._train_arrays.take(np.zeros(n, dtype=int))
+        self.controller.set_followers(
+            self.follower_params,
+            np.full(n, self.params.length_m),
+            np.full(n, self.params.emergency_brake),
+        )
+        self.membership_version += 1
+
+    def _update_membership(self) -> None:
+        sim = self.api.simulation
+        arrived = set(sim.getArrivedIDList())
+        departed = sim.getDepartedIDList()
+        if not arrived and not departed:
+            return
+        if arrived:
+            self.ids = [v for v in self.ids if v not in arrived]
+            self.handed_over -= arrived
+        for vid in departed:
+            self._on_departed(vid)
+        self._rebuild_arrays()
+
+    # --- the step -------------------------------------------------------------------------
+    def read_state(self) -> None:
+        """Positions along the route, speeds, accelerations of every tracked vehicle."""
+        res = self.api.vehicle.getAllSubscriptionResults()
+        c = self._c
+        rows = [res[v] for v in self.ids]
+        n = len(rows)
+        self.results = rows
+        self.speed = np.fromiter((r[c.VAR_SPEED] for r in rows), float, n)
+        self.position = self.base + np.fromiter((r[c.VAR_DISTANCE] for r in rows), float, n)
+        self.accel = np.fromiter((r[c.VAR_ACCELERATION] for r in rows), float, n)
+        self.allowed_speed = np.fromiter((r[c.VAR_ALLOWED_SPEED] for r in rows), float, n)
+
+    def predecessor_state(self):
+        """(position, speed, accel) of each follower's predecessor; virtual stop if gone."""
+        real = self.p_rows >= 0
+        if self._all_real:
+            r = self.p_rows
+            return self.position[r], self.speed[r], self.accel[r], real
+        rows = np.where(real, self.p_rows, 0)
+        if len(self.ids) == 0:
+            return self.virtual_front, np.zeros(0), np.zeros(0), real
+        pos = np.where(real, self.position[rows], self.virtual_front)
+        v = np.where(real, self.speed[rows], 0.0)
+        a = np.where(real, self.accel[rows], 0.0)
+        return pos, v, a, real
+
+    def step(self, t=0) -> bool:
+        self.time_s = self.api.simulation.getTime()
+        self._update_membership()
+        self.read_state()
+        if not (self.control and self.followers):
+            self.last_output = None
+            return True
+        p_pos, p_v, p_a, _ = self.predecessor_state()
+        self.channel.send(self.time_s, p_pos, p_v, p_a)
+        rx = self.channel.receive(self.time_s)
+        f_pos, f_v = self.position[self.f_rows], self.speed[self.f_rows]
+        # Speed limit: the current lane's (SUMO's allowed speed) and the vType's maxSpeed.
+        limit = np.minimum(self.allowed_speed[self.f_rows], self.follower_max_speed)
+        out = self.controller.step(
+            f_pos,
+            f_v,
+            rx.position_m,
+            rx.speed_mps,
+            rx.accel_mps2,
+            rx.stale,
+            speed_limit_mps=limit,
+            dt_s=self.dt_s,
+        )
+        accel = train.acceleration(out.force_n, f_v, self.follower_params)
+        v_new = np.maximum(f_v + accel * self.dt_s, 0.0)
+        set_speed = self.api.vehicle.setSpeed
+        for vid, speed in zip(self.followers, v_new.tolist(), strict=False):
+            set_speed(vid, speed)
+        self.last_command_mps = v_new
+        self.infeasible_steps += int(np.count_nonzero(~out.feasible))
+        self.last_output, self.last_rx = out, rx
+        return True
+
+    # --- measurements ---------------------------------------------------------------------
+    def rbd_margins(self) -> np.ndarray:
+        """True gap - safe gap (5) [m] of every follower whose predecessor is on the network."""
+        if not self.followers:
+            return np.zeros(0)
+        real = self.p_rows >= 0
+        f, p = self.f_rows[real], self.p_rows[real]
+        gap = spacing.gap(self.position[p], self.position[f], self.params.length_m)
+        safe = spacing.safe_gap(
+            self.speed[f],
+            self.speed[p],
+            self.params.service_brake,
+            self.params.emergency_brake,
+            self.scenario.controller.d0_m,
+        )
+        return gap - safe

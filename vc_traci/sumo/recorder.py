@@ -1,0 +1,203 @@
+"""Measurements of a SUMO run: trajectory samples, station stops and platform-exit passes.
+
+Station events are detected every step for every tracked vehicle at once (numpy), from the
+vehicle's route coordinate and speed, so VC followers (which have no SUMO stops) and SUMO-driven
+trains are measured the same way:
+
+- a *stop* at a station: speed below ``STOPPED_MPS`` with the front within the platform;
+  arrival = first such step, departure = first step moving again;
+- a *pass*: the front crossing ``PASS_BEYOND_M`` past the platform's end (linearly
+  interpolated in time) -- the front-to-front point that headways are measured at.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from .. import spacing, train
+from ..standalone import TRAJECTORY_COLUMNS
+from .plugin import VirtualCouplingListener
+from .routes import station_arrays
+
+STOPPED_MPS = 0.1
+PASS_BEYOND_M = 1.0
+PLATFORM_TOLERANCE_M = 1.0
+SUMO_TRAJECTORY_COLUMNS = TRAJECTORY_COLUMNS + ["edge", "lane_pos"]
+
+
+class RunRecorder:
+    """Collects what ``summary.json``, ``stations.csv``, ``headways.csv`` and the trajectory
+    need, reading the state the listener already has (no extra SUMO calls per step)."""
+
+    def __init__(self, listener: VirtualCouplingListener, every_s: float):
+        self.vc = listener
+        self.every_steps = max(int(round(every_s / listener.dt_s)), 1)
+        self.step_index = 0
+        self.samples: list[dict] = []
+        self.stops: list[tuple] = []  # station, train, arrival, departure
+        self.passes: list[tuple] = []  # station, train, time
+        self.min_margin = np.inf
+        self._version = -1
+        self._state: dict[str, list] = {}  # vid -> [next station index, dwelling since]
+        self._prev_pos = np.zeros(0)
+        self._mass = listener.params.mass_kg
+        self._arrays = train.TrainArrays.stack([listener.params])
+
+    def _sync(self) -> None:
+        vc = self.vc
+        infos = [vc.route_info[v] for v in vc.ids]
+        self._sid, self._start, self._end = station_arrays(infos)
+        for v in vc.ids:
+            self._state.setdefault(v, [0, None])
+        self._next = np.array([self._state[v][0] for v in vc.ids], dtype=int)
+        self._gather()
+        self._dwell_since = np.array(
+            [np.nan if self._state[v][1] is None else self._state[v][1] for v in vc.ids]
+        )
+        old = getattr(self, "_ids", [])
+        prev = dict(zip(old, self._prev_pos.tolist(), strict=False))
+        self._prev_pos = np.array(
+            [prev.get(v, p) for v, p in zip(vc.ids, vc.position, strict=False)]
+        )
+        self._ids = list(vc.ids)
+        self._version = vc.membership_version
+
+    def _gather(self) -> None:
+        """Platform of each vehicle's next station (recomputed only when one moves on)."""
+        rows = np.arange(len(self._next))
+        self._k = np.minimum(self._next, self._start.shape[1] - 1)
+        self._valid = self._next < self._start.shape[1]
+        self._start_k = np.where(self._valid, self._start[rows, self._k], np.inf)
+        self._end_k = np.where(self._valid, self._end[rows, self._k], np.inf)
+        self._line = self._end_k + PASS_BEYOND_M
+
+    def _store_state(self) -> None:
+        for i, v in enumerate(self._ids):
+            d = self._dwell_since[i]
+            self._state[v] = [int(self._next[i]), None if np.isnan(d) else float(d)]
+
+    def update(self) -> None:
+        vc = self.vc
+        if self._version != vc.membership_version:
+            if self._version >= 0:
+                self._store_state()
+            self._sync()
+        t = vc.time_s
+        if vc.control and vc.followers:
+            margins = vc.rbd_margins()
+            if margins.size:
+                self.min_margin = min(self.min_margin, float(margins.min()))
+        n = len(self._ids)
+        if n:
+            self._stations(t, n)
+        if self.step_index % self.every_steps == 0 and n:
+            self._sample(t)
+        self.step_index += 1
+
+    def _stations(self, t: float, n: int) -> None:
+        vc = self.vc
+        k = self._k
+        pos, speed = vc.position, vc.speed
+        stopped = speed < STOPPED_MPS
+        dwelling = ~np.isnan(self._dwell_since)
+        if stopped.any() or dwelling.any():
+            at_platform = (pos >= self._start_k - PLATFORM_TOLERANCE_M) & (
+                pos <= self._end_k + PLATFORM_TOLERANCE_M
+            )
+            arrive = stopped & at_platform & ~dwelling
+            leave = dwelling & ~stopped
+            for i in np.flatnonzero(leave):
+                self.stops.append(
+                    (self._sid[i, k[i]], self._ids[i], float(self._dwell_since[i]), t)
+                )
+            self._dwell_since[leave] = np.nan
+            self._dwell_since[arrive] = t
+        line = self._line
+        beyond = pos > line
+        if beyond.any():
+            passed = beyond & (self._prev_pos <= line)
+            for i in np.flatnonzero(passed):
+                dx = pos[i] - self._prev_pos[i]
+                frac = (line[i] - self._prev_pos[i]) / dx if dx > 0 else 1.0
+                self.passes.append((self._sid[i, k[i]], self._ids[i], t - vc.dt_s * (1.0 - frac)))
+            # A vehicle inserted beyond a station moves on without a pass.
+            self._next = self._next + beyond
+            self._gather()
+        self._prev_pos = pos
+
+    def _sample(self, t: float) -> None:
+        vc = self.vc
+        c = vc._c
+        n = len(self._ids)
+        nan = np.full(n, np.nan)
+        force = self._mass * vc.accel + train.resistance(
+            vc.speed, self._arrays.take(np.zeros(n, int))
+        )
+        sample = {
+            "time": np.full(n, t),
+            "train": list(self._ids),
+            "position": vc.position.copy(),
+            "speed": vc.speed.copy(),
+            "acceleration": vc.accel.copy(),
+            "force": force,
+            "force_ref": nan.copy(),
+            "gap": nan.copy(),
+            "safe_gap": nan.copy(),
+            "pred_position_rx": nan.copy(),
+            "pred_speed_rx": nan.copy(),
+            "pred_accel_rx": nan.copy(),
+            "delayed": np.zeros(n, bool),
+            "feasible": np.ones(n, bool),
+            "edge": [r[c.VAR_ROAD_ID] for r in vc.results],
+            "lane_pos": np.array([r[c.VAR_LANEPOSITION] for r in vc.results]),
+        }
+        out = vc.last_output
+        if out is not None and vc.followers:
+            f = vc.f_rows
+            # The force row is the commanded one for followers (its effect shows next step).
+            sample["force"][f] = out.force_n
+            sample["force_ref"][f] = out.force_ref_n
+            sample["feasible"][f] = out.feasible
+            rx = vc.last_rx
+            sample["pred_position_rx"][f] = rx.position_m
+            sample["pred_speed_rx"][f] = rx.speed_mps
+            sample["pred_accel_rx"][f] = rx.accel_mps2
+            sample["delayed"][f] = rx.stale
+            real = vc.p_rows >= 0
+            fr, pr = f[real], vc.p_rows[real]
+            p = vc.params
+            sample["gap"][fr] = spacing.gap(vc.position[pr], vc.position[fr], p.length_m)
+            sample["safe_gap"][fr] = spacing.safe_gap(
+                vc.speed[fr],
+                vc.speed[pr],
+                p.service_brake,
+                p.emergency_brake,
+                vc.scenario.controller.d0_m,
+            )
+        self.samples.append(sample)
+
+    def finish(self) -> None:
+        """Close stops still open (trains dwelling when the run ends are left out)."""
+        if self._version >= 0:
+            self._store_state()
+
+    def trajectory(self) -> pd.DataFrame:
+        if not self.samples:
+            return pd.DataFrame(columns=SUMO_TRAJECTORY_COLUMNS)
+        data = {
+            col: np.concatenate(
+                [
+                    np.asarray(s[col], dtype=object if col in ("train", "edge") else None)
+                    for s in self.samples
+                ]
+            )
+            for col in SUMO_TRAJECTORY_COLUMNS
+        }
+        return pd.DataFrame(data, columns=SUMO_TRAJECTORY_COLUMNS)
+
+    def stop_events(self) -> pd.DataFrame:
+        return pd.DataFrame(self.stops, columns=["station", "train", "arrival", "departure"])
+
+    def pass_events(self) -> pd.DataFrame:
+        return pd.DataFrame(self.passes, columns=["station", "train", "time"])

@@ -1,0 +1,78 @@
+"""Route coordinates: distance along a vehicle's route [m], from the start of its first edge.
+
+A vehicle's coordinate is its depart lane position plus SUMO's odometer (VAR_DISTANCE), which
+counts the short internal junction lanes too; edge starts here include them the same way.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+class RouteGeometry:
+    """Edge start coordinates and trainStop positions along routes, cached per route."""
+
+    def __init__(self, api):
+        self.api = api
+        self._cache: dict[tuple[str, ...], dict] = {}
+        self.stops = []  # (stop id, edge, start pos, end pos)
+        for sid in api.busstop.getIDList():
+            lane = api.busstop.getLaneID(sid)
+            self.stops.append(
+                (
+                    sid,
+                    api.lane.getEdgeID(lane),
+                    api.busstop.getStartPos(sid),
+                    api.busstop.getEndPos(sid),
+                )
+            )
+
+    def _via_length(self, lane: str, next_edge: str) -> float:
+        """Length of the internal junction lanes from ``lane`` into ``next_edge`` [m]."""
+        lanes = self.api.lane
+        for link in lanes.getLinks(lane):
+            succ, via = link[0], link[4]
+            if lanes.getEdgeID(succ) != next_edge:
+                continue
+            total, current = 0.0, via
+            for _ in range(16):  # internal lanes chain at most a few times
+                if not current.startswith(":"):
+                    break
+                total += lanes.getLength(current)
+                nxt = lanes.getLinks(current)
+                current = nxt[0][0] if nxt else ""
+            return total
+        return 0.0
+
+    def route(self, edges: tuple[str, ...]) -> dict:
+        """{'edge_start': {edge: s}, 'end': s_end, 'stations': [(id, s_start, s_end)]}."""
+        if edges in self._cache:
+            return self._cache[edges]
+        starts: dict[str, float] = {}
+        s = 0.0
+        for i, edge in enumerate(edges):
+            starts.setdefault(edge, s)
+            lane = f"{edge}_0"
+            s += self.api.lane.getLength(lane)
+            if i + 1 < len(edges):
+                s += self._via_length(lane, edges[i + 1])
+        stations = sorted(
+            ((sid, starts[e] + a, starts[e] + b) for sid, e, a, b in self.stops if e in starts),
+            key=lambda x: x[2],
+        )
+        info = {"edge_start": starts, "end": s, "stations": stations}
+        self._cache[edges] = info
+        return info
+
+
+def station_arrays(infos: list[dict], width: int | None = None):
+    """Per vehicle padded arrays of station ids, platform start and end coordinates."""
+    width = width or max((len(i["stations"]) for i in infos), default=0)
+    width = max(width, 1)
+    start = np.full((len(infos), width), np.inf)
+    end = np.full((len(infos), width), np.inf)
+    ids = np.full((len(infos), width), "", dtype=object)
+    for r, info in enumerate(infos):
+        for k, (sid, a, b) in enumerate(info["stations"]):
+            ids[r, k], start[r, k], end[r, k] = sid, a, b
+    return ids, start, end

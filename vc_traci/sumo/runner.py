@@ -1,0 +1,189 @@
+"""The ``run`` command: one SUMO simulation of a scenario, with or without virtual coupling.
+
+Writes into the output folder: ``trajectory.csv``, ``stations.csv``, ``headways.csv``, SUMO's own
+outputs under ``sumo/`` and, last, ``summary.json`` (its presence marks a finished run).
+"""
+
+from __future__ import annotations
+
+import time
+import xml.etree.ElementTree as ET
+from datetime import datetime
+from pathlib import Path
+
+from analysis import metrics
+
+from .. import atomic
+from ..config import Scenario
+from . import connection
+from .plugin import VirtualCouplingListener
+from .recorder import RunRecorder
+
+
+def default_out_dir(scenario: Scenario, vc: bool) -> Path:
+    stamp = datetime.now().strftime("%Y%m%d-%H%M%S")
+    return Path("runs") / f"{scenario.folder.name}-{stamp}{'' if vc else '-novc'}"
+
+
+def sumo_args(scenario: Scenario, sumo_dir: Path, extra: list[str] | None = None) -> list[str]:
+    args = [
+        "-c",
+        str(scenario.sumocfg),
+        "--step-length",
+        repr(scenario.step_length_s),
+        "--stop-output",
+        str(sumo_dir / "stops.xml"),
+        "--collision-output",
+        str(sumo_dir / "collisions.xml"),
+        "--no-step-log",
+        "true",
+        "--duration-log.disable",
+        "true",
+    ]
+    if scenario.end_s is not None:
+        args += ["--end", repr(scenario.end_s)]
+    return args + list(extra or [])
+
+
+def count_collisions(path: Path) -> int:
+    if not path.is_file():
+        return 0
+    try:
+        return sum(1 for _ in ET.parse(path).getroot().iter("collision"))
+    except ET.ParseError:
+        return 0
+
+
+class RunResult:
+    def __init__(self, out_dir: Path, summary: dict, recorder: RunRecorder):
+        self.out_dir, self.summary, self.recorder = out_dir, summary, recorder
+
+
+def run_scenario(
+    scenario: Scenario,
+    out_dir: str | Path | None = None,
+    vc: bool = True,
+    gui: bool = False,
+    progress: bool = True,
+    extra_sumo_args=None,
+) -> RunResult:
+    """Simulate ``scenario``; ``vc=False`` leaves every train to SUMO (the baseline)."""
+    out_dir = Path(out_dir) if out_dir else default_out_dir(scenario, vc)
+    sumo_dir = out_dir / "sumo"
+    sumo_dir.mkdir(parents=True, exist_ok=True)
+    (out_dir / "summary.json").unlink(missing_ok=True)  # a stale one would look finished
+    args = sumo_args(scenario, sumo_dir, extra_sumo_args)
+    if gui:
+        args += ["--start", "--quit-on-end"]
+    api = connection.start(args, gui)
+    wall0 = time.perf_counter()
+    listener_id = None
+    try:
+        listener = VirtualCouplingListener(api, scenario, control=vc)
+        listener_id = api.addStepListener(listener)
+        recorder = RunRecorder(listener, scenario.trajectory_every_s)
+        end = scenario.end_s if scenario.end_s is not None else api.simulation.getEndTime()
+        bar = _progress(end if end and end > 0 else None, progress)
+        last = 0.0
+        while api.simulation.getMinExpectedNumber() > 0:
+            if end and end > 0 and api.simulation.getTime() >= end - 1e-9:
+                break
+            api.simulationStep()
+            recorder.update()
+            now = listener.time_s
+            if bar is not None and now - last >= 10.0:
+                bar.update(now - last)
+                last = now
+        sim_s = api.simulation.getTime()
+        if bar is not None:
+            bar.update(max(sim_s - last, 0.0))
+            bar.close()
+        recorder.finish()
+    except connection.sumo_errors(api) as err:
+        raise connection.SumoError(
+            f"SUMO stopped: {str(err).strip() or type(err).__name__}"
+        ) from None
+    finally:
+        # libsumo keeps step listeners across simulations of one process: remove ours.
+        if listener_id is not None:
+            api.removeStepListener(listener_id)
+        try:
+            api.close()
+        except connection.sumo_errors(api):
+            pass
+    wall_s = time.perf_counter() - wall0
+
+    convoy_of = scenario.convoy_of
+    stops = metrics.station_table(recorder.stop_events(), convoy_of)
+    passes = recorder.pass_events()
+    headways = metrics.headway_table(passes)
+    order = [
+        s[0] for s in sorted(listener.geometry.stops, key=lambda s: _station_rank(s, listener))
+    ]
+    stations = metrics.station_summary(
+        passes, convoy_of, [s for s in order if s in set(passes["station"])]
+    )
+    summary = {
+        "mode": "virtual_coupling" if vc else "sumo_rail",
+        "scenario": str(scenario.folder),
+        "stations": stations,
+        "followers": len(scenario.predecessor) if vc else 0,
+        "min_rbd_margin_m": recorder.min_margin
+        if vc and recorder.min_margin < float("inf")
+        else None,
+        "collisions": count_collisions(sumo_dir / "collisions.xml"),
+        "infeasible_steps": listener.infeasible_steps,
+        "wall_s": wall_s,
+        "sim_s": sim_s,
+        "realtime_factor": sim_s / wall_s if wall_s > 0 else None,
+        "step_length_s": scenario.step_length_s,
+    }
+    atomic.write_csv(out_dir / "trajectory.csv", recorder.trajectory())
+    atomic.write_csv(out_dir / "stations.csv", stops)
+    atomic.write_csv(out_dir / "headways.csv", headways)
+    atomic.write_json(out_dir / "summary.json", summary)
+    return RunResult(out_dir, summary, recorder)
+
+
+def _station_rank(stop, listener) -> float:
+    """Order stations along the line by their coordinate on the first route that has them."""
+    for info in listener.geometry._cache.values():
+        for sid, _, end in info["stations"]:
+            if sid == stop[0]:
+                return end
+    return float("inf")
+
+
+def _progress(total, enabled: bool):
+    if not enabled:
+        return None
+    from tqdm import tqdm
+
+    return tqdm(
+        total=total,
+        unit="sim s",
+        desc="simulating",
+        dynamic_ncols=True,
+        bar_format="{l_bar}{bar}| {n:.0f}/{total_fmt} sim s [{elapsed}<{remaining}]",
+    )
+
+
+def format_summary(summary: dict) -> str:
+    lines = [f"{'station':8} {'trains/h':>9} {'convoys/h':>10} {'min hw s':>9} {'mean hw s':>10}"]
+    for s in summary["stations"]:
+
+        def f(x, w, p=1):
+            return f"{x:{w}.{p}f}" if x is not None else f"{'-':>{w}}"
+
+        lines.append(
+            f"{s['station']:8} {f(s['trains_per_h'], 9)} {f(s['convoys_per_h'], 10)} "
+            f"{f(s['min_headway_s'], 9)} {f(s['mean_headway_s'], 10)}"
+        )
+    m = summary["min_rbd_margin_m"]
+    lines.append(
+        f"mode {summary['mode']}: followers {summary['followers']}, min RBD margin "
+        f"{'-' if m is None else f'{m:.3f} m'}, collisions {summary['collisions']}, infeasible "
+        f"steps {summary['infeasible_steps']}, {summary['sim_s']:.0f} sim s in "
+        f"{summary['wall_s']:.1f} s wall ({summary['realtime_factor']:.0f}x real time)"
+    )
+    return "\n".join(lines)
