@@ -35,11 +35,14 @@ class ClassK:
             raise ConfigError("class_k_gain", f"must be a finite number > 0, got {self.gain!r}")
 
     def alpha(self, b):
+        # The gain multiplication is skipped at k = 1 (the default): this runs every step.
         if self.kind == "square":
-            return self.gain * b * b
-        if self.kind == "signed_square":
-            return self.gain * b * np.abs(b)
-        return self.gain * b
+            out = b * b
+        elif self.kind == "signed_square":
+            out = b * np.abs(b)
+        else:
+            out = b
+        return out if self.gain == 1.0 else self.gain * out
 
     def dalpha(self, b):
         """d alpha / d b."""
@@ -80,9 +83,10 @@ def rbd_barrier_bound(
     Works on arrays (one entry per follower).
     Returns ``(ub_n, g, h)`` so callers can check the constraint itself.
     """
-    g = follower_speed_mps / (mass_kg * service_brake)
+    msb = mass_kg * service_brake
+    g = follower_speed_mps / msb
     h = (
-        (resistance_n / (mass_kg * service_brake) - 1.0) * follower_speed_mps
+        (resistance_n / msb - 1.0) * follower_speed_mps
         + (pred_accel_mps2 / pred_emergency_brake + 1.0) * pred_speed_mps
         + alpha.alpha(b1)
     )

@@ -67,6 +67,10 @@ class DelayEpisodes:
     def max_delay_s(self) -> float:
         return float(self._tau.max()) if len(self.episodes) else 0.0
 
+    def may_delay(self, send_s: float) -> bool:
+        """False when no episode can delay a packet sent at ``send_s`` (a cheap test)."""
+        return self._window[0] < send_s < self._window[1]
+
     def delivery_time(self, send_s: float, n_links: int) -> np.ndarray:
         """Delivery time of the packet every link sends at ``send_s``."""
         deliver = np.full(n_links, float(send_s))
@@ -131,15 +135,20 @@ class T2TChannel:
         held[3] = -np.inf
         self._held = np.concatenate([self._held[:, keep], held], axis=1)
         self.n_links = len(keep) + n_new
+        self._sent_at = None  # the newest row lacks the new links' packets
 
     def send(self, t_s: float, position_m, speed_mps, accel_mps2) -> None:
         """Every predecessor sends its state at time ``t_s`` on its link."""
         row = self._head % self.capacity
         self._head += 1
+        self._sent_at = t_s
         self._buf[0, row] = position_m
         self._buf[1, row] = speed_mps
         self._buf[2, row] = accel_mps2
         self._buf[3, row] = t_s
+        if not self.delays.may_delay(t_s):
+            self._deliver[row] = t_s
+            return
         deliver = self.delays.delivery_time(t_s, self.n_links)
         self._deliver[row] = deliver
         late = deliver > t_s + _TIME_EPS
@@ -148,12 +157,12 @@ class T2TChannel:
 
     def receive(self, t_s: float) -> Received:
         """Deliver every packet due by ``t_s``; each follower keeps the freshest one."""
-        if t_s + _TIME_EPS >= self._in_flight_until and self._head:
-            # Nothing in flight: the packet just sent is the freshest on every link.
-            row = (self._head - 1) % self.capacity
-            sent_now = self._deliver[row] <= t_s + _TIME_EPS
-            self._held[:, sent_now] = self._buf[:, row, sent_now]
-            return self._received(t_s)
+        if self._sent_at == t_s and t_s + _TIME_EPS >= self._in_flight_until:
+            # Nothing in flight and every link just sent: that packet is the freshest.
+            packet = self._buf[:, (self._head - 1) % self.capacity]
+            self._held[:] = packet
+            p, v, a, sent = packet.copy()
+            return Received(p, v, a, sent, np.zeros(self.n_links, dtype=bool))
         due = self._deliver <= t_s + _TIME_EPS
         sent = np.where(due, self._buf[3], -np.inf)
         row = np.argmax(sent, axis=0)

@@ -80,6 +80,8 @@ class ControlOutput(NamedTuple):
     feasible: np.ndarray
     ub_rbd_n: np.ndarray  # bound from (18)
     ub_standstill_n: np.ndarray  # bound from (21)
+    resistance_n: np.ndarray  # Davis resistance (2) at the follower's speed
+    deviation_m: np.ndarray  # received-data spacing deviation delta_hat (14) [m]
 
 
 class FollowerController:
@@ -138,12 +140,14 @@ class FollowerController:
         if speed_limit_mps is not None:
             cap = r + f.mass_kg * (speed_limit_mps - speed_mps) / dt_s
             floor = np.maximum(self.force_min_n, r - f.mass_kg * f.service_brake)
-            force_max = np.clip(cap, floor, self.force_max_n)
+            force_max = np.minimum(np.maximum(cap, floor), self.force_max_n)
         gap_rx = spacing.gap(pred_position_m, position_m, self.pred_length_m)
         theta_rx = spacing.braking_difference(
             speed_mps, pred_speed_mps, f.service_brake, self.pred_emergency_brake
         )
-        deviation = spacing.spacing_deviation(gap_rx, np.maximum(theta_rx, 0.0) + p.d0_m)
+        b1 = barriers.barrier_b1(gap_rx, theta_rx, p.d0_m)
+        b2 = barriers.barrier_b2(gap_rx, p.d0_m)
+        deviation = np.minimum(b1, b2)  # delta = d - max(theta, 0) - d0 = min(b1, b2)  (14)
         a_nominal = reference.reference_acceleration(
             deviation, pred_speed_mps, speed_mps, pred_accel_mps2, p.eps_c_s
         )
@@ -151,9 +155,6 @@ class FollowerController:
             a_nominal, stale, pred_accel_mps2, f.service_brake
         )
         force_ref = reference.reference_force(a_ref, r, f.mass_kg, self.force_min_n, force_max)
-
-        b1 = barriers.barrier_b1(gap_rx, theta_rx, p.d0_m)
-        b2 = barriers.barrier_b2(gap_rx, p.d0_m)
         ub_rbd, _, _ = barriers.rbd_barrier_bound(
             b1,
             speed_mps,
@@ -175,4 +176,4 @@ class FollowerController:
         if p.infeasible_braking == "emergency":
             emergency = np.maximum(self.force_min_n, r - f.mass_kg * f.emergency_brake)
             force = np.where(sol.feasible, force, emergency)
-        return ControlOutput(force, force_ref, sol.feasible, ub_rbd, ub_standstill)
+        return ControlOutput(force, force_ref, sol.feasible, ub_rbd, ub_standstill, r, deviation)

@@ -44,10 +44,8 @@ class ExactQP:
     def solve(self, force_ref_n, force_min_n, force_max_n, ub_rbd_n, ub_standstill_n, mass_kg):
         upper = np.minimum(np.minimum(force_max_n, ub_rbd_n), ub_standstill_n)
         feasible = upper >= force_min_n
-        force = np.where(
-            feasible, np.maximum(force_min_n, np.minimum(force_ref_n, upper)), force_min_n
-        )
-        return QPSolution(force, feasible)
+        # u_ref >= -M B by (13), so an infeasible follower (upper < -M B) gets -M B here too.
+        return QPSolution(np.maximum(force_min_n, np.minimum(force_ref_n, upper)), feasible)
 
 
 class OsqpQP:

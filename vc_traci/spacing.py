@@ -16,7 +16,8 @@ def gap(pred_position_m, follower_position_m, pred_length_m):
 
 def braking_difference(follower_speed_mps, pred_speed_mps, follower_sb, pred_eb):
     """theta_i = v_i^2 / (2 SB_i) - v_{i-1}^2 / (2 EB_{i-1})  [m]   (6)."""
-    return follower_speed_mps**2 / (2.0 * follower_sb) - pred_speed_mps**2 / (2.0 * pred_eb)
+    v, vp = follower_speed_mps, pred_speed_mps
+    return v * v / (2.0 * follower_sb) - vp * vp / (2.0 * pred_eb)
 
 
 def safe_gap(follower_speed_mps, pred_speed_mps, follower_sb, pred_eb, d0_m):

@@ -119,7 +119,7 @@ def davis_resistance(speed_mps, mass_kg, c0, c1, c2):
 
     C0 (starting resistance) is kept at every speed; the paper allows neglecting it above 3 m/s.
     """
-    return (c0 + c1 * speed_mps + c2 * speed_mps * speed_mps) * mass_kg
+    return (c0 + speed_mps * (c1 + c2 * speed_mps)) * mass_kg
 
 
 def resistance(speed_mps, trains: TrainArrays):

@@ -219,7 +219,7 @@ class VirtualCouplingListener(StepListener):
             speed_limit_mps=limit,
             dt_s=self.dt_s,
         )
-        accel = train.acceleration(out.force_n, f_v, self.follower_params)
+        accel = (out.force_n - out.resistance_n) / self.follower_params.mass_kg  # (1)
         v_new = np.maximum(f_v + accel * self.dt_s, 0.0)
         set_speed = self.api.vehicle.setSpeed
         for vid, speed in zip(self.followers, v_new.tolist(), strict=False):
@@ -234,6 +234,10 @@ class VirtualCouplingListener(StepListener):
         """True gap - safe gap (5) [m] of every follower whose predecessor is on the network."""
         if not self.followers:
             return np.zeros(0)
+        out, rx = self.last_output, self.last_rx
+        if self._all_real and out is not None and not rx.stale.any():
+            # Fresh packets are this step's true states: the controller's deviation is the margin.
+            return out.deviation_m
         real = self.p_rows >= 0
         f, p = self.f_rows[real], self.p_rows[real]
         gap = spacing.gap(self.position[p], self.position[f], self.params.length_m)
