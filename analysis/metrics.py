@@ -25,6 +25,9 @@ def station_table(stops: pd.DataFrame, convoy_of: dict[str, str]) -> pd.DataFram
     df = stops.copy()
     df["convoy"] = [convoy_of.get(t, t) for t in df["train"]]
     df["dwell"] = df["departure"] - df["arrival"]
+    # A train may come to rest twice on one platform (behind its predecessor, then at the stop
+    # point): its dwell there is the longest stop.
+    df = df.sort_values("dwell", kind="stable").drop_duplicates(["station", "train"], keep="last")
     return df.sort_values(["arrival", "train"], kind="stable")[STATION_COLUMNS].reset_index(
         drop=True
     )

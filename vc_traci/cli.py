@@ -83,6 +83,42 @@ def _cmd_bench_run(args) -> int:
     return 0
 
 
+def _cmd_compare(args) -> int:
+    from .capacity import compare, ratio_table
+
+    policies = ("convoy", "sequential") if args.policy == "both" else (args.policy,)
+    table = compare(
+        args.scenario,
+        args.out,
+        n_convoys=args.convoys,
+        duration_s=args.duration,
+        policies=policies,
+        progress=not args.no_progress,
+    )
+    print(ratio_table(table))
+    print(f"outputs in {args.out} (comparison.csv, throughput.png, train_graph_<mode>.png)")
+    return 0
+
+
+def _cmd_sweep(args) -> int:
+    from .sweep import run_sweep
+
+    r = run_sweep(
+        args.spec,
+        args.out,
+        workers=args.workers,
+        scheduler=args.scheduler,
+        progress=not args.no_progress,
+    )
+    print(
+        f"{r['runs']} runs: {r['ran']} ran, {r['skipped']} already done, "
+        f"{len(r['failed'])} failed, {r['wall_s']:.1f} s wall; results in {args.out}/results.csv"
+    )
+    for f in r["failed"]:
+        print(f"failed: {f}", file=sys.stderr)
+    return 1 if r["failed"] else 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="python -m vc_traci",
@@ -101,6 +137,28 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--gui", action="store_true", help="run in sumo-gui (through traci)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(func=_cmd_run)
+
+    p = sub.add_parser("compare", help="capacity: fixed block vs moving block vs virtual coupling")
+    p.add_argument("scenario", help="scenario folder")
+    p.add_argument("--out", required=True, help="output folder")
+    p.add_argument("--convoys", type=int, default=40, help="convoys queued at the origin")
+    p.add_argument("--duration", type=float, default=3600.0, help="saturated period [s]")
+    p.add_argument(
+        "--policy",
+        choices=("convoy", "sequential", "both"),
+        default="both",
+        help="station policy of the VC convoys (default: both)",
+    )
+    p.add_argument("--no-progress", action="store_true")
+    p.set_defaults(func=_cmd_compare)
+
+    p = sub.add_parser("sweep", help="capacity study over a parameter grid, resumable")
+    p.add_argument("spec", help="sweep spec (TOML)")
+    p.add_argument("--out", required=True, help="output folder (results.csv, figures)")
+    p.add_argument("--workers", type=int, default=1, help="local parallel runs")
+    p.add_argument("--scheduler", help="Dask scheduler address (pip install 'vc_traci[dask]')")
+    p.add_argument("--no-progress", action="store_true")
+    p.set_defaults(func=_cmd_sweep)
 
     p = sub.add_parser("bench-run", help="wall time of a VC run vs --no-vc, alternating, as ratio")
     p.add_argument("scenario", nargs="?", default="sumo_scenarios/metro_line")

@@ -33,11 +33,13 @@ _TOP_KEYS = {
     "step_length_s",
     "end_s",
     "trajectory_every_s",
+    "station_policy",
     "controller",
     "train",
     "convoys",
     "t2t",
 }
+STATION_POLICIES = ("convoy", "sequential")
 
 
 @dataclass(frozen=True)
@@ -75,6 +77,7 @@ class Scenario:
     convoys: tuple[tuple[str, ...], ...]
     delays: tuple[DelaySpec, ...]
     vehicles: dict[str, VehicleInfo] = field(repr=False)
+    station_policy: str = "convoy"
 
     @property
     def predecessor(self) -> dict[str, str]:
@@ -295,6 +298,11 @@ def load_scenario(path: str | Path) -> Scenario:
     if every < step - 1e-12:
         raise ConfigError("trajectory_every_s", f"must be >= step_length_s = {step}", src)
 
+    policy = data.get("station_policy", "convoy")
+    if policy not in STATION_POLICIES:
+        raise ConfigError(
+            "station_policy", f"must be one of {STATION_POLICIES}, got {policy!r}", src
+        )
     for table in ("controller", "train", "convoys", "t2t"):
         if table in data and not isinstance(data[table], dict):
             raise ConfigError(table, "must be a table", src)
@@ -342,4 +350,5 @@ def load_scenario(path: str | Path) -> Scenario:
         tuple(convoys),
         tuple(delays),
         vehicles,
+        policy,
     )

@@ -120,6 +120,7 @@ class FollowerController:
         stale,
         speed_limit_mps=None,
         dt_s: float | None = None,
+        accel_cap_mps2=None,
     ) -> ControlOutput:
         """Compute u for every follower from its own state and the predecessor data it received.
 
@@ -132,6 +133,9 @@ class FollowerController:
         lower limit too fast brakes at SB like an overspeed supervision would, not harder, because
         its own follower's RBD assumes it brakes at most at EB. A speed limit alone never makes the
         QP infeasible.
+
+        ``accel_cap_mps2``, where given, caps the reference acceleration (for example a stopping
+        law to a station's stop point); the HOCBF filter applies unchanged.
         """
         p = self.params
         f = self.followers
@@ -154,6 +158,8 @@ class FollowerController:
         a_ref = reference.delay_aware_acceleration(
             a_nominal, stale, pred_accel_mps2, f.service_brake
         )
+        if accel_cap_mps2 is not None:
+            a_ref = np.minimum(a_ref, accel_cap_mps2)
         force_ref = reference.reference_force(a_ref, r, f.mass_kg, self.force_min_n, force_max)
         ub_rbd, _, _ = barriers.rbd_barrier_bound(
             b1,

@@ -33,6 +33,7 @@ from ..channel import DelayEpisode, DelayEpisodes, T2TChannel
 from ..config import Scenario
 from ..controller import ControlOutput, FollowerController
 from ..errors import ConfigError
+from ..stopping import StationStops
 from .routes import RouteGeometry
 
 _log = logging.getLogger(__name__)
@@ -77,6 +78,10 @@ class VirtualCouplingListener(StepListener):
         # Followers under control, in link order.
         self.followers: list[str] = []
         self.handed_over: set[str] = set()
+        # Sequential station policy: each follower's own stops (stop point [m], dwell [s]).
+        self.stop_plan: dict[str, list[tuple[float, float]]] = {}
+        self.stops: StationStops | None = None
+        self._stop_state: dict[str, tuple[int, float]] = {}
         episodes = [DelayEpisode(0, d.start_s, d.tau_s, d.end_s) for d in scenario.delays]
         self.channel = T2TChannel(0, self.dt_s, DelayEpisodes(episodes))
         self.controller = FollowerController(
@@ -108,6 +113,12 @@ class VirtualCouplingListener(StepListener):
             # Speed mode 0: SUMO applies the commanded speed exactly; its stops would override
             # setSpeed (it brakes a train flagged at a stop), so the controller owns dwelling.
             api.vehicle.setSpeedMode(vid, SPEED_MODE_COMMANDED)
+            points = {sid: end for sid, _, end in self.route_info[vid]["stations"]}
+            self.stop_plan[vid] = [
+                (points[st.stoppingPlaceID], st.duration)
+                for st in api.vehicle.getStops(vid)
+                if st.stoppingPlaceID in points and points[st.stoppingPlaceID] > self.base_m[vid]
+            ]
             while api.vehicle.getStops(vid):
                 api.vehicle.replaceStop(vid, 0, "")
             self.handed_over.add(vid)
@@ -154,7 +165,29 @@ class VirtualCouplingListener(StepListener):
             np.full(n, self.params.length_m),
             np.full(n, self.params.emergency_brake),
         )
+        if self.control and self.scenario.station_policy == "sequential":
+            self._rebuild_stops()
         self.membership_version += 1
+
+    def _rebuild_stops(self) -> None:
+        if self.stops is not None:
+            for j, f in enumerate(self._stop_followers):
+                self._stop_state[f] = (int(self.stops.next[j]), float(self.stops.dwell_until[j]))
+        width = max([len(self.stop_plan[f]) for f in self.followers] + [1])
+        n = len(self.followers)
+        points, dwell = np.full((n, width), np.inf), np.zeros((n, width))
+        for j, f in enumerate(self.followers):
+            for k, (point, duration) in enumerate(self.stop_plan[f]):
+                points[j, k], dwell[j, k] = point, duration
+        state = [self._stop_state.get(f, (0, np.nan)) for f in self.followers]
+        self.stops = StationStops(
+            points,
+            dwell,
+            self.follower_params.service_brake,
+            [s[0] for s in state],
+            [s[1] for s in state],
+        )
+        self._stop_followers = list(self.followers)
 
     def _update_membership(self) -> None:
         sim = self.api.simulation
@@ -218,6 +251,9 @@ class VirtualCouplingListener(StepListener):
             rx.stale,
             speed_limit_mps=limit,
             dt_s=self.dt_s,
+            accel_cap_mps2=None
+            if self.stops is None
+            else self.stops.update(self.time_s, f_pos, f_v),
         )
         accel = (out.force_n - out.resistance_n) / self.follower_params.mass_kg  # (1)
         v_new = np.maximum(f_v + accel * self.dt_s, 0.0)

@@ -123,6 +123,8 @@ def run_scenario(
     stations = metrics.station_summary(
         passes, convoy_of, [s for s in order if s in set(passes["station"])]
     )
+    for st in stations:
+        st["position_m"] = _station_rank((st["station"],), listener)
     summary = {
         "mode": "virtual_coupling" if vc else "sumo_rail",
         "scenario": str(scenario.folder),
@@ -137,6 +139,7 @@ def run_scenario(
         "sim_s": sim_s,
         "realtime_factor": sim_s / wall_s if wall_s > 0 else None,
         "step_length_s": scenario.step_length_s,
+        "station_policy": scenario.station_policy,
     }
     atomic.write_csv(out_dir / "trajectory.csv", recorder.trajectory())
     atomic.write_csv(out_dir / "stations.csv", stops)

@@ -1,0 +1,58 @@
+"""``python -m analysis DIR``: regenerate tables and figures of a saved output folder.
+
+Works on a ``run`` folder (trajectory.csv, summary.json), a ``paper`` case folder, a ``compare``
+folder (comparison.csv) or a ``sweep`` folder (results.csv), without re-simulating.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+
+def regenerate(folder: Path) -> list[Path]:
+    import pandas as pd
+
+    from . import capacity_plots, convoy_plots, sweep_plots
+
+    written: list[Path] = []
+    if (folder / "comparison.csv").is_file():
+        written += capacity_plots.plot_comparison(folder)
+    if (folder / "results.csv").is_file():
+        written += sweep_plots.plot_sweep(folder)
+    for case in [folder] + [d for d in sorted(folder.iterdir()) if d.is_dir()]:
+        traj = case / "trajectory.csv"
+        if not traj.is_file():
+            continue
+        if (case / "stations.csv").is_file():
+            p = capacity_plots.plot_train_graph(case, case / "train_graph.png", f"({case.name})")
+            written += [p] if p else []
+        else:
+            written += convoy_plots.plot_convoy(pd.read_csv(traj), case, f"({case.name})")
+    return written
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m analysis", description=__doc__)
+    parser.add_argument("folder", help="an output folder of run, paper, compare or sweep")
+    args = parser.parse_args(argv)
+    folder = Path(args.folder)
+    if not folder.is_dir():
+        print(f"error: {folder}: no such folder", file=sys.stderr)
+        return 2
+    written = regenerate(folder)
+    if not written:
+        print(
+            f"error: {folder}: no vc_traci outputs found (trajectory.csv, comparison.csv, "
+            "results.csv)",
+            file=sys.stderr,
+        )
+        return 2
+    for p in written:
+        print(p)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

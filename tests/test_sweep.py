@@ -1,0 +1,65 @@
+"""Sweep spec validation and resume: finished runs are never repeated."""
+
+import csv
+
+import pytest
+
+from vc_traci import sweep
+from vc_traci.errors import ConfigError
+
+SPEC = """scenario = "{scenario}"
+duration_s = 300.0
+n_convoys = 3
+[grid]
+convoy_size = [2, 3]
+"""
+
+
+def write_spec(tmp_path, scenario, text=SPEC):
+    p = tmp_path / "spec.toml"
+    p.write_text(text.format(scenario=scenario))
+    return p
+
+
+def test_spec_errors_name_the_field(tmp_path, metro_copy):
+    with pytest.raises(ConfigError, match=r"spec\.toml: grid\.speed: unknown parameter"):
+        sweep.load_spec(write_spec(tmp_path, metro_copy, SPEC + "speed = [1]\n"))
+    with pytest.raises(ConfigError, match=r"grid\.convoy_size: must be a non-empty list"):
+        sweep.load_spec(write_spec(tmp_path, metro_copy, SPEC.replace("[2, 3]", "[]")))
+    with pytest.raises(ConfigError, match=r"scenario: no such folder"):
+        sweep.load_spec(write_spec(tmp_path, tmp_path / "none"))
+
+
+def test_grid_points_have_stable_ids(tmp_path, metro_copy):
+    spec = sweep.load_spec(write_spec(tmp_path, metro_copy))
+    a, b = sweep.grid_points(spec), sweep.grid_points(spec)
+    assert len(a) == 2 and [p["run_id"] for p in a] == [p["run_id"] for p in b]
+    assert len({p["run_id"] for p in a}) == 2
+
+
+def test_results_file_drops_a_torn_last_line(tmp_path):
+    path = tmp_path / "results.csv"
+    path.write_text("run_id,x\nabc,1\ndef,2\ngh")  # killed while appending the third row
+    rf = sweep.ResultsFile(path, ["run_id", "x"])
+    rf.append({"run_id": "zzz", "x": 3})
+    rows = list(csv.DictReader(path.open()))
+    assert [r["run_id"] for r in rows] == ["abc", "def", "zzz"]
+
+
+def test_resume_skips_finished_runs(tmp_path, metro_copy):
+    spec_path = write_spec(tmp_path, metro_copy)
+    out = tmp_path / "sweep"
+    first = sweep.grid_points(sweep.load_spec(spec_path))[0]
+    # A sweep killed after its first run: that row is in results.csv.
+    params = ["run_id", "mode", "duration_s", "n_convoys", "convoy_size"]
+    rf = sweep.ResultsFile(out / "results.csv", params + sweep.METRICS)
+    rf.append({**{k: first[k] for k in params}, "trains_per_h": -1.0})
+    r = sweep.run_sweep(spec_path, out, workers=1, progress=False)
+    assert (r["runs"], r["skipped"], r["ran"], r["failed"]) == (2, 1, 1, [])
+    rows = sweep.read_results(out / "results.csv")
+    assert len(rows) == 2
+    assert [r["trains_per_h"] for r in rows if r["run_id"] == first["run_id"]] == ["-1.0"]
+    new = [r for r in rows if r["run_id"] != first["run_id"]][0]
+    assert float(new["trains_per_h"]) > 0 and new["collisions"] == "0"
+    again = sweep.run_sweep(spec_path, out, workers=1, progress=False)
+    assert (again["skipped"], again["ran"]) == (2, 0)
