@@ -8,8 +8,14 @@ trains/h and headways are measured at every station.
 Modes:
 - ``fixed_block``: every train independent, SUMO's Rail model and fixed-block signals;
 - ``moving_block``: the same with ``--railsignal-moving-block`` (SUMO's standard rail following);
-- ``virtual_coupling``: convoys under the HOCBF controller; convoys are separated by SUMO's
-  moving-block signalling (VC on top of CBTC).
+- ``virtual_coupling``: convoys under the HOCBF controller; convoys are separated by the
+  line's fixed-block signals (``vc_signalling="moving_block"``: by SUMO's moving block). Within a
+  convoy only the HOCBF spacing applies (followers run under speed mode 0).
+
+Fixed block is the default between convoys because SUMO's moving-block insertion may put a new
+convoy's leader into the gap in front of a previous convoy's follower still standing at the
+origin (a follower with stale T2T data keeps still under (12)), and its own followers, inserted
+without checks, then overlap that train.
 """
 
 from __future__ import annotations
@@ -30,6 +36,19 @@ from .errors import ConfigError, VcTraciError
 MODES = ("fixed_block", "moving_block", "virtual_coupling")
 STATION_POLICIES = ("convoy", "sequential")
 MOVING_BLOCK_ARGS = ["--railsignal-moving-block", "true"]
+SIGNALLING = ("fixed_block", "moving_block")
+
+
+def sumo_signalling_args(mode: str, vc_signalling: str = "fixed_block") -> list[str]:
+    """SUMO options for a mode; VC convoys run between the signals of ``vc_signalling``."""
+    if vc_signalling not in SIGNALLING:
+        raise ConfigError("vc_signalling", f"must be one of {SIGNALLING}, got {vc_signalling!r}")
+    moving = mode == "moving_block" or (
+        mode == "virtual_coupling" and vc_signalling == "moving_block"
+    )
+    return list(MOVING_BLOCK_ARGS) if moving else []
+
+
 DELAY_EPISODE_S = 60.0
 DELAY_PERIOD_S = 300.0
 
@@ -70,7 +89,8 @@ def write_saturated_scenario(
     if size < 2:
         raise ConfigError("convoy_size", f"must be >= 2, got {size}")
     lead_pos = float(template[0].get("departPos", "0"))
-    spacing_m = scenario.train.length_m + scenario.controller.d0_m
+    d0_m = float((controller_overrides or {}).get("d0_m", scenario.controller.d0_m))
+    spacing_m = scenario.train.length_m + d0_m
 
     out_dir.mkdir(parents=True, exist_ok=True)
     root = ET.Element("routes")
@@ -164,12 +184,12 @@ def _toml(v) -> str:
     return f'"{v}"' if isinstance(v, str) else repr(v)
 
 
-def run_mode(folder: str, out: str, mode: str) -> dict:
+def run_mode(folder: str, out: str, mode: str, vc_signalling: str = "fixed_block") -> dict:
     """Run one saturated scenario (in a child process: one libsumo simulation per process)."""
     from .sumo.runner import run_scenario
 
     scenario = load_scenario(folder)
-    extra = MOVING_BLOCK_ARGS if mode in ("moving_block", "virtual_coupling") else []
+    extra = sumo_signalling_args(mode, vc_signalling)
     result = run_scenario(
         scenario,
         out,
@@ -180,7 +200,7 @@ def run_mode(folder: str, out: str, mode: str) -> dict:
     return result.summary
 
 
-def run_in_child(folder: str, out: str, mode: str) -> dict:
+def run_in_child(folder: str, out: str, mode: str, vc_signalling: str = "fixed_block") -> dict:
     """``run_mode`` in a fresh interpreter (a subprocess, so it works from any script, with no
     ``if __name__ == "__main__"`` guard needed, and inside daemonic workers)."""
     code = (
@@ -205,6 +225,7 @@ def compare(
     policies=("convoy",),
     modes=MODES,
     progress: bool = True,
+    vc_signalling: str = "fixed_block",
 ) -> pandas.DataFrame:  # noqa: F821
     """Saturate the line in each mode; write comparison.csv and figures; return the table."""
     import pandas as pd
@@ -231,7 +252,7 @@ def compare(
         folder = write_saturated_scenario(
             s, out_dir / label / "scenario", mode, n_convoys, duration_s=duration_s
         )
-        summary = run_in_child(str(folder), str(out_dir / label), mode)
+        summary = run_in_child(str(folder), str(out_dir / label), mode, vc_signalling)
         for st in summary["stations"]:
             rows.append(
                 {

@@ -94,6 +94,7 @@ def _cmd_compare(args) -> int:
         duration_s=args.duration,
         policies=policies,
         progress=not args.no_progress,
+        vc_signalling=args.vc_signalling,
     )
     print(ratio_table(table))
     print(f"outputs in {args.out} (comparison.csv, throughput.png, train_graph_<mode>.png)")
@@ -148,6 +149,12 @@ def build_parser() -> argparse.ArgumentParser:
         choices=("convoy", "sequential", "both"),
         default="both",
         help="station policy of the VC convoys (default: both)",
+    )
+    p.add_argument(
+        "--vc-signalling",
+        choices=("fixed_block", "moving_block"),
+        default="fixed_block",
+        help="signalling between VC convoys (default: the line's fixed blocks)",
     )
     p.add_argument("--no-progress", action="store_true")
     p.set_defaults(func=_cmd_compare)

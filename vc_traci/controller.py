@@ -12,11 +12,12 @@ from typing import NamedTuple
 
 import numpy as np
 
-from . import barriers, qp, reference, spacing, train
+from . import barriers, discrete_barriers, qp, reference, spacing, train
 from .barriers import ClassK
 from .errors import ConfigError
 
 INFEASIBLE_BRAKING = ("full", "emergency")
+FORMULATIONS = ("paper", "discrete")
 
 
 @dataclass(frozen=True)
@@ -35,6 +36,7 @@ class ControllerParams:
     class_k: ClassK = field(default_factory=ClassK)
     backend: str = "exact"
     infeasible_braking: str = "full"
+    formulation: str = "paper"
 
     def __post_init__(self) -> None:
         for name in ("d0_m", "eps_c_s", "cost_weight"):
@@ -43,6 +45,10 @@ class ControllerParams:
                 raise ConfigError(name, f"must be a number, got {value!r}")
             if not (math.isfinite(value) and value > 0):
                 raise ConfigError(name, f"must be a finite number > 0, got {value!r}")
+        if self.formulation not in FORMULATIONS:
+            raise ConfigError(
+                "formulation", f"must be one of {FORMULATIONS}, got {self.formulation!r}"
+            )
         if self.infeasible_braking not in INFEASIBLE_BRAKING:
             raise ConfigError(
                 "infeasible_braking",
@@ -121,6 +127,7 @@ class FollowerController:
         speed_limit_mps=None,
         dt_s: float | None = None,
         accel_cap_mps2=None,
+        age_s=None,
     ) -> ControlOutput:
         """Compute u for every follower from its own state and the predecessor data it received.
 
@@ -136,14 +143,24 @@ class FollowerController:
 
         ``accel_cap_mps2``, where given, caps the reference acceleration (for example a stopping
         law to a station's stop point); the HOCBF filter applies unchanged.
+
+        With ``formulation = "discrete"`` the bounds come from
+        :mod:`vc_traci.discrete_barriers` instead of (18)/(21); they need ``dt_s`` and the age of
+        the received packet ``age_s`` (default 0), and braking is capped at EB_i.
         """
         p = self.params
         f = self.followers
         r = train.resistance(speed_mps, f)
+        discrete = p.formulation == "discrete"
+        force_min = self.force_min_n
+        if discrete:
+            if dt_s is None:
+                raise ValueError("the discrete formulation needs the step length dt_s")
+            force_min = np.maximum(force_min, r - f.mass_kg * f.emergency_brake)
         force_max = self.force_max_n
         if speed_limit_mps is not None:
             cap = r + f.mass_kg * (speed_limit_mps - speed_mps) / dt_s
-            floor = np.maximum(self.force_min_n, r - f.mass_kg * f.service_brake)
+            floor = np.maximum(force_min, r - f.mass_kg * f.service_brake)
             force_max = np.minimum(np.maximum(cap, floor), self.force_max_n)
         gap_rx = spacing.gap(pred_position_m, position_m, self.pred_length_m)
         theta_rx = spacing.braking_difference(
@@ -160,7 +177,17 @@ class FollowerController:
         )
         if accel_cap_mps2 is not None:
             a_ref = np.minimum(a_ref, accel_cap_mps2)
-        force_ref = reference.reference_force(a_ref, r, f.mass_kg, self.force_min_n, force_max)
+        force_ref = reference.reference_force(a_ref, r, f.mass_kg, force_min, force_max)
+        if discrete:
+            ub_rbd, ub_standstill = self._discrete_bounds(
+                position_m, speed_mps, pred_position_m, pred_speed_mps, age_s, r, dt_s
+            )
+            sol = self.backend.solve(
+                force_ref, force_min, force_max, ub_rbd, ub_standstill, f.mass_kg
+            )
+            return ControlOutput(
+                sol.force_n, force_ref, sol.feasible, ub_rbd, ub_standstill, r, deviation
+            )
         ub_rbd, _, _ = barriers.rbd_barrier_bound(
             b1,
             speed_mps,
@@ -183,3 +210,22 @@ class FollowerController:
             emergency = np.maximum(self.force_min_n, r - f.mass_kg * f.emergency_brake)
             force = np.where(sol.feasible, force, emergency)
         return ControlOutput(force, force_ref, sol.feasible, ub_rbd, ub_standstill, r, deviation)
+
+    def _discrete_bounds(
+        self, position_m, speed_mps, pred_position_m, pred_speed_mps, age_s, r, dt_s
+    ):
+        """Upper bounds on u from the next-step conditions (discrete formulation)."""
+        f = self.followers
+        age = 0.0 if age_s is None else age_s
+        p_next, v_next = discrete_barriers.worst_case_predecessor(
+            pred_position_m, pred_speed_mps, age, self.pred_emergency_brake, dt_s
+        )
+        free_gap = p_next - position_m - self.pred_length_m
+        v_rbd, v_stand = discrete_barriers.next_step_speed_bounds(
+            free_gap, v_next, f.service_brake, self.pred_emergency_brake, self.params.d0_m, dt_s
+        )
+        to_force = discrete_barriers.speed_bound_to_force
+        return (
+            to_force(v_rbd, speed_mps, r, f.mass_kg, dt_s),
+            to_force(v_stand, speed_mps, r, f.mass_kg, dt_s),
+        )

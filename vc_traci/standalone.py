@@ -161,7 +161,14 @@ def simulate_convoys(
         rx = channel.receive(t)
         tic = time.perf_counter()
         out = ctrl.step(
-            p[followers], v[followers], rx.position_m, rx.speed_mps, rx.accel_mps2, rx.stale
+            p[followers],
+            v[followers],
+            rx.position_m,
+            rx.speed_mps,
+            rx.accel_mps2,
+            rx.stale,
+            dt_s=dt_s,
+            age_s=t - rx.sent_s,
         )
         clock += time.perf_counter() - tic
         infeasible[followers] += ~out.feasible

@@ -13,6 +13,7 @@ Spec (TOML)::
     eps_c_s = [5.0]
     headway_s = [0.0]                         # 0: saturated; > 0: one convoy every headway_s
     station_policy = ["convoy", "sequential"]
+    signalling = ["fixed_block"]             # between VC convoys; or "moving_block"
 
 Each finished run appends one row (its parameters, then its metrics) to ``DIR/results.csv`` at
 once, so a killed sweep loses only the runs in flight; the same command skips every run already
@@ -130,7 +131,7 @@ def run_point(scenario_path: str, point: dict, work_dir: str) -> dict:
     """One run of the grid (call in a fresh process: libsumo runs one simulation per process)."""
     from dataclasses import replace
 
-    from .capacity import MOVING_BLOCK_ARGS, write_saturated_scenario
+    from .capacity import sumo_signalling_args, write_saturated_scenario
     from .config import load_scenario
     from .sumo.runner import run_scenario
 
@@ -150,7 +151,7 @@ def run_point(scenario_path: str, point: dict, work_dir: str) -> dict:
         headway_s=float(point.get("headway_s", 0.0)) or None,
     )
     scenario = load_scenario(folder)
-    extra = MOVING_BLOCK_ARGS if point["mode"] != "fixed_block" else []
+    extra = sumo_signalling_args(point["mode"], point.get("signalling", "fixed_block"))
     result = run_scenario(
         scenario,
         Path(work_dir) / "out",
