@@ -83,6 +83,60 @@ class DelayEpisodes:
         return deliver
 
 
+class RandomDelays:
+    """Every packet delayed by a random time uniform in [0, ``tau_max_s``], and lost with
+    probability ``loss_probability`` (never delivered); reproducible from ``seed``."""
+
+    def __init__(
+        self,
+        tau_max_s: float,
+        loss_probability: float = 0.0,
+        seed: int = 0,
+        dt_s: float | None = None,
+    ):
+        if not (0.0 <= tau_max_s < math.inf):
+            raise ConfigError("tau_max_s", f"must be a finite number >= 0, got {tau_max_s!r}")
+        if not (0.0 <= loss_probability < 1.0):
+            raise ConfigError("loss_probability", f"must be in [0, 1), got {loss_probability!r}")
+        self.tau_max_s = float(tau_max_s)
+        self.loss_probability = float(loss_probability)
+        self._rng = np.random.default_rng(seed)
+
+    @property
+    def max_delay_s(self) -> float:
+        return self.tau_max_s
+
+    def may_delay(self, send_s: float) -> bool:
+        return self.tau_max_s > 0.0 or self.loss_probability > 0.0
+
+    def delivery_time(self, send_s: float, n_links: int) -> np.ndarray:
+        deliver = send_s + self._rng.uniform(0.0, self.tau_max_s, n_links)
+        if self.loss_probability:
+            deliver[self._rng.random(n_links) < self.loss_probability] = np.inf
+        return deliver
+
+
+class CombinedDelays:
+    """Several delay models at once: a packet arrives when the latest of them lets it."""
+
+    def __init__(self, models):
+        self.models = tuple(models)
+
+    @property
+    def max_delay_s(self) -> float:
+        return max((m.max_delay_s for m in self.models), default=0.0)
+
+    def may_delay(self, send_s: float) -> bool:
+        return any(m.may_delay(send_s) for m in self.models)
+
+    def delivery_time(self, send_s: float, n_links: int) -> np.ndarray:
+        deliver = np.full(n_links, float(send_s))
+        for m in self.models:
+            if m.may_delay(send_s):
+                deliver = np.maximum(deliver, m.delivery_time(send_s, n_links))
+        return deliver
+
+
 class Received(NamedTuple):
     """What each follower holds from its predecessor (arrays over links)."""
 

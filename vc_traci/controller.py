@@ -37,9 +37,10 @@ class ControllerParams:
     backend: str = "exact"
     infeasible_braking: str = "full"
     formulation: str = "paper"
+    tau_max_s: float = 0.4
 
     def __post_init__(self) -> None:
-        for name in ("d0_m", "eps_c_s", "cost_weight"):
+        for name in ("d0_m", "eps_c_s", "cost_weight", "tau_max_s"):
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, (int, float)):
                 raise ConfigError(name, f"must be a number, got {value!r}")
@@ -153,10 +154,18 @@ class FollowerController:
         r = train.resistance(speed_mps, f)
         discrete = p.formulation == "discrete"
         force_min = self.force_min_n
+        rx_position_m, rx_speed_mps = pred_position_m, pred_speed_mps
         if discrete:
             if dt_s is None:
                 raise ValueError("the discrete formulation needs the step length dt_s")
             force_min = np.maximum(force_min, r - f.mass_kg * f.emergency_brake)
+            # Reference from the worst the predecessor can have done since its packet; the
+            # delay-aware switch (12) only beyond tau_max (a longer delay than designed for).
+            age = np.zeros_like(speed_mps) if age_s is None else np.asarray(age_s, dtype=float)
+            pred_position_m, pred_speed_mps = discrete_barriers.worst_case_predecessor(
+                rx_position_m, rx_speed_mps, age, self.pred_emergency_brake, dt_s, extra_steps=0
+            )
+            stale = age > p.tau_max_s + 0.5 * dt_s
         force_max = self.force_max_n
         if speed_limit_mps is not None:
             cap = r + f.mass_kg * (speed_limit_mps - speed_mps) / dt_s
@@ -180,7 +189,7 @@ class FollowerController:
         force_ref = reference.reference_force(a_ref, r, f.mass_kg, force_min, force_max)
         if discrete:
             ub_rbd, ub_standstill = self._discrete_bounds(
-                position_m, speed_mps, pred_position_m, pred_speed_mps, age_s, r, dt_s
+                position_m, speed_mps, rx_position_m, rx_speed_mps, age, r, dt_s
             )
             sol = self.backend.solve(
                 force_ref, force_min, force_max, ub_rbd, ub_standstill, f.mass_kg

@@ -28,13 +28,16 @@ from __future__ import annotations
 import numpy as np
 
 
-def worst_case_predecessor(position_m, speed_mps, age_s, emergency_brake, dt_s: float):
+def worst_case_predecessor(
+    position_m, speed_mps, age_s, emergency_brake, dt_s: float, extra_steps: int = 1
+):
     """Predecessor state after the coming step if it brakes at EB from its last packet.
 
-    The packet is ``age_s`` old; the predecessor then runs n = age/dt + 1 Euler steps at EB:
+    The packet is ``age_s`` old; the predecessor then runs n = age/dt + ``extra_steps`` Euler
+    steps at EB (``extra_steps=0``: its worst state now):
     v_n = max(v - n EB dt, 0), p_n = p + dt * sum_k max(v - k EB dt, 0). Returns (p_n, v_n).
     """
-    n = np.rint(np.asarray(age_s) / dt_s) + 1.0
+    n = np.rint(np.asarray(age_s) / dt_s) + float(extra_steps)
     dv = emergency_brake * dt_s
     k = np.minimum(n, np.floor(speed_mps / dv))  # steps with positive speed
     distance = dt_s * (k * speed_mps - dv * k * (k + 1.0) / 2.0)

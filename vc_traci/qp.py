@@ -44,8 +44,12 @@ class ExactQP:
     def solve(self, force_ref_n, force_min_n, force_max_n, ub_rbd_n, ub_standstill_n, mass_kg):
         upper = np.minimum(np.minimum(force_max_n, ub_rbd_n), ub_standstill_n)
         feasible = upper >= force_min_n
-        # u_ref >= -M B by (13), so an infeasible follower (upper < -M B) gets -M B here too.
-        return QPSolution(np.maximum(force_min_n, np.minimum(force_ref_n, upper)), feasible)
+        # u_ref >= -M B by (13), so an infeasible follower (upper < -M B) gets -M B here too;
+        # NaN data (no packet received yet) is infeasible and must not leak into the force.
+        force = np.maximum(force_min_n, np.minimum(force_ref_n, upper))
+        if not feasible.all():
+            force = np.where(feasible, force, force_min_n)
+        return QPSolution(force, feasible)
 
 
 class OsqpQP:

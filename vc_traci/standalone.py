@@ -20,7 +20,7 @@ import numpy as np
 import pandas as pd
 
 from . import spacing, train
-from .channel import DelayEpisodes, T2TChannel
+from .channel import T2TChannel
 from .controller import ControllerParams, FollowerController
 from .errors import ConfigError
 
@@ -79,6 +79,8 @@ class SimulationResult:
     controller_calls: int
     n_followers: int
     infeasible_steps: np.ndarray  # per train (0 for leaders)
+    min_margin_m: np.ndarray  # per train: min over steps of true gap - safe gap (inf: leader)
+    collisions: np.ndarray  # per train: times its true gap went from >= 0 to < 0
 
     @property
     def mean_step_us(self) -> float:
@@ -105,7 +107,7 @@ def simulate_convoys(
     n_convoys: int = 1,
     leader: LeaderProfile | None = None,
     leader_start_s=None,
-    delays: DelayEpisodes | None = None,
+    delays=None,
     record: bool = True,
 ) -> SimulationResult:
     """Simulate ``n_convoys`` convoys of ``formation`` (index 0 the leader), starting at rest
@@ -152,6 +154,9 @@ def simulate_convoys(
         cols["feasible"] = np.ones((steps + 1, n), dtype=bool)
         cols["time"] = np.arange(steps + 1) * dt_s
     infeasible = np.zeros(n, dtype=int)
+    min_margin = np.full(n, np.inf)
+    collisions = np.zeros(n, dtype=int)
+    was_overlapping = np.zeros(len(followers), dtype=bool)
     force = np.zeros(n)
     accel_cmd = np.zeros(n)
     clock = 0.0
@@ -181,21 +186,26 @@ def simulate_convoys(
         )
         p_new, v_new, a_real = train.euler_step(p, v, accel_cmd, dt_s)
 
+        true_gap = spacing.gap(p[preds], p[followers], trains.length_m[preds])
+        margin = true_gap - spacing.safe_gap(
+            v[followers],
+            v[preds],
+            fol.service_brake,
+            trains.emergency_brake[preds],
+            controller.d0_m,
+        )
+        np.minimum.at(min_margin, followers, margin)
+        overlapping = true_gap < 0.0
+        collisions[followers] += overlapping & ~was_overlapping
+        was_overlapping = overlapping
         if record:
             cols["position"][k] = p
             cols["speed"][k] = v
             cols["acceleration"][k] = a_real
             cols["force"][k] = force
             cols["force_ref"][k, followers] = out.force_ref_n
-            true_gap = spacing.gap(p[preds], p[followers], trains.length_m[preds])
             cols["gap"][k, followers] = true_gap
-            cols["safe_gap"][k, followers] = spacing.safe_gap(
-                v[followers],
-                v[preds],
-                fol.service_brake,
-                trains.emergency_brake[preds],
-                controller.d0_m,
-            )
+            cols["safe_gap"][k, followers] = true_gap - margin
             cols["pred_position_rx"][k, followers] = rx.position_m
             cols["pred_speed_rx"][k, followers] = rx.speed_mps
             cols["pred_accel_rx"][k, followers] = rx.accel_mps2
@@ -207,4 +217,54 @@ def simulate_convoys(
     labels = [
         str(i) if n_convoys == 1 else f"{c}.{i}" for c in range(n_convoys) for i in range(n_form)
     ]
-    return SimulationResult(cols, labels, clock, steps + 1, len(followers), infeasible)
+    return SimulationResult(
+        cols, labels, clock, steps + 1, len(followers), infeasible, min_margin, collisions
+    )
+
+
+class PiecewiseLeader:
+    """Leaders (one per convoy) following piecewise-constant accelerations.
+
+    ``durations_s`` and ``accels_mps2`` have shape (convoys, segments); after the last segment
+    the acceleration is 0. Speeds stay within [0, ``max_speed_mps``]: a negative segment long
+    enough brings the leader to a stop, where it waits until a positive one.
+    """
+
+    def __init__(self, durations_s, accels_mps2, max_speed_mps: float = 25.0):
+        self.accels = np.asarray(accels_mps2, dtype=float)
+        self.ends = np.cumsum(np.asarray(durations_s, dtype=float), axis=1)
+        self.max_speed_mps = float(max_speed_mps)
+        self._rows = np.arange(self.accels.shape[0])
+        self._padded = np.concatenate([self.accels, np.zeros((len(self._rows), 1))], axis=1)
+
+    @classmethod
+    def random(
+        cls,
+        rng: np.random.Generator,
+        n_convoys: int,
+        segments: int = 12,
+        min_accel: float = -1.8,
+        max_accel: float = 2.0,
+        max_speed_mps: float = 25.0,
+        segment_s=(2.0, 25.0),
+        stop_probability: float = 0.25,
+    ) -> PiecewiseLeader:
+        """Random profiles: accelerations uniform in [min_accel, max_accel], random durations,
+        and with ``stop_probability`` per segment a braking long enough to stop."""
+        durations = rng.uniform(*segment_s, size=(n_convoys, segments))
+        accels = rng.uniform(min_accel, max_accel, size=(n_convoys, segments))
+        stops = rng.random((n_convoys, segments)) < stop_probability
+        accels[stops] = rng.uniform(min_accel, -0.3, size=stops.sum())
+        durations[stops] = np.maximum(durations[stops], max_speed_mps / -accels[stops] + 5.0)
+        return cls(durations, accels, max_speed_mps)
+
+    @property
+    def duration_s(self) -> float:
+        return float(self.ends[:, -1].max())
+
+    def acceleration(self, t_s, speed_mps, dt_s: float):
+        t_s = np.broadcast_to(np.asarray(t_s, dtype=float), self._rows.shape)
+        seg = (self.ends <= t_s[:, None]).sum(axis=1)
+        a = np.where(t_s < 0.0, 0.0, self._padded[self._rows, seg])
+        a = np.minimum(a, (self.max_speed_mps - speed_mps) / dt_s)
+        return np.maximum(a, -speed_mps / dt_s)
