@@ -120,6 +120,19 @@ def _cmd_sweep(args) -> int:
     return 1 if r["failed"] else 0
 
 
+def _cmd_safety(args) -> int:
+    from .safety import safety_table
+
+    table, faults = safety_table(
+        args.out, None if args.no_sumo else args.scenario, progress=not args.no_progress
+    )
+    print(table.to_string(index=False, float_format=lambda x: f"{x:.4f}"))
+    print()
+    print(faults.to_string(index=False, float_format=lambda x: f"{x:.4f}"))
+    print(f"written: {args.out}/safety.csv, {args.out}/faults.csv")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="python -m vc_traci",
@@ -166,6 +179,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--scheduler", help="Dask scheduler address (pip install 'vc_traci[dask]')")
     p.add_argument("--no-progress", action="store_true")
     p.set_defaults(func=_cmd_sweep)
+
+    p = sub.add_parser("safety-table", help="true RBD margin per formulation and step length")
+    p.add_argument("--out", required=True, help="output folder (safety.csv, faults.csv)")
+    p.add_argument("--scenario", default="sumo_scenarios/metro_line", help="SUMO scenario rows")
+    p.add_argument("--no-sumo", action="store_true", help="only the standalone rows")
+    p.add_argument("--no-progress", action="store_true")
+    p.set_defaults(func=_cmd_safety)
 
     p = sub.add_parser("bench-run", help="wall time of a VC run vs --no-vc, alternating, as ratio")
     p.add_argument("scenario", nargs="?", default="sumo_scenarios/metro_line")
