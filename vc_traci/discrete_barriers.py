@@ -27,6 +27,8 @@ from __future__ import annotations
 
 import numpy as np
 
+BOUNDARY_TOLERANCE_M = 1e-6
+
 
 def worst_case_predecessor(
     position_m, speed_mps, age_s, emergency_brake, dt_s: float, extra_steps: int = 1
@@ -57,9 +59,11 @@ def next_step_speed_bounds(
     c1 = gap_next_free_m + pred_braking_m - d0_m - c_m
     lin = dt_s + k_m
     root = follower_sb * (-lin + np.sqrt(lin * lin + 2.0 * np.maximum(c1, 0.0) / follower_sb))
-    v_rbd = np.where(c1 >= 0.0, root, -np.inf)
+    # A follower standing exactly at d0 sits on the boundary; rounding must not make it
+    # infeasible (1 um tolerance, far below any physical margin).
+    v_rbd = np.where(c1 >= -BOUNDARY_TOLERANCE_M, root, -np.inf)
     c2 = gap_next_free_m - d0_m
-    v_standstill = np.where(c2 >= 0.0, c2 / dt_s, -np.inf)
+    v_standstill = np.where(c2 >= -BOUNDARY_TOLERANCE_M, np.maximum(c2, 0.0) / dt_s, -np.inf)
     return v_rbd, v_standstill
 
 

@@ -33,6 +33,7 @@ from ..channel import DelayEpisode, DelayEpisodes, T2TChannel
 from ..config import Scenario
 from ..controller import ControlOutput, FollowerController
 from ..errors import ConfigError
+from ..speed_limits import SpeedProfile
 from ..stopping import StationStops
 from .routes import RouteGeometry
 
@@ -41,7 +42,8 @@ _log = logging.getLogger(__name__)
 SPEED_MODE_COMMANDED = (
     0  # bits 0-4 off: no safe speed, accel/decel limits, right of way, red lights
 )
-VIRTUAL_STOP_MARGIN_M = 1.0  # virtual stopped predecessor's rear: d0 + this beyond the route end
+VIRTUAL_STOP_MARGIN_M = 1.0  # virtual stopped predecessor: rear d0 + this beyond route end
+SPEED_CURVE_FRACTION = 0.9  # braking curves to lower limits at 0.9 SB: slack for the step
 
 
 class VirtualCouplingListener(StepListener):
@@ -65,7 +67,6 @@ class VirtualCouplingListener(StepListener):
             self._c.VAR_ACCELERATION,
             self._c.VAR_ROAD_ID,
             self._c.VAR_LANEPOSITION,
-            self._c.VAR_ALLOWED_SPEED,
         ]
         self.predecessor_of = scenario.predecessor
         self.params = scenario.train
@@ -148,6 +149,12 @@ class VirtualCouplingListener(StepListener):
             [self.row_of.get(self.predecessor_of[f], -1) for f in self.followers], dtype=int
         )
         self._all_real = bool(np.all(self.p_rows >= 0)) and len(self.ids) > 0
+        width = max([len(self.route_info[f]["limits"]) for f in self.followers] + [1])
+        starts, limits = np.full((n, width), np.inf), np.zeros((n, width))
+        for j, f in enumerate(self.followers):
+            for k, (start, limit) in enumerate(self.route_info[f]["limits"]):
+                starts[j, k], limits[j, k] = start, limit
+        self.speed_profile = SpeedProfile(starts, limits)
         # Virtual stopped predecessor beyond the route end, for followers whose one has left.
         self.virtual_front = np.array(
             [
@@ -213,7 +220,6 @@ class VirtualCouplingListener(StepListener):
         self.speed = np.fromiter((r[c.VAR_SPEED] for r in rows), float, n)
         self.position = self.base + np.fromiter((r[c.VAR_DISTANCE] for r in rows), float, n)
         self.accel = np.fromiter((r[c.VAR_ACCELERATION] for r in rows), float, n)
-        self.allowed_speed = np.fromiter((r[c.VAR_ALLOWED_SPEED] for r in rows), float, n)
 
     def predecessor_state(self):
         """(position, speed, accel) of each follower's predecessor; virtual stop if gone."""
@@ -240,8 +246,12 @@ class VirtualCouplingListener(StepListener):
         self.channel.send(self.time_s, p_pos, p_v, p_a)
         rx = self.channel.receive(self.time_s)
         f_pos, f_v = self.position[self.f_rows], self.speed[self.f_rows]
-        # Speed limit: the current lane's (SUMO's allowed speed) and the vType's maxSpeed.
-        limit = np.minimum(self.allowed_speed[self.f_rows], self.follower_max_speed)
+        # Speed limits: the track's, with the braking curve to every lower limit ahead (at
+        # SPEED_CURVE_FRACTION of SB, from where the train is after this step), and the vType's.
+        track = self.speed_profile.allowed_speed(
+            f_pos, SPEED_CURVE_FRACTION * self.follower_params.service_brake, f_v * self.dt_s
+        )
+        limit = np.minimum(track, self.follower_max_speed)
         out = self.controller.step(
             f_pos,
             f_v,
@@ -266,6 +276,13 @@ class VirtualCouplingListener(StepListener):
         return True
 
     # --- measurements ---------------------------------------------------------------------
+    def overspeed_mps(self) -> np.ndarray:
+        """Speed above the track's limit at its position [m/s] of every controlled follower."""
+        if not self.followers:
+            return np.zeros(0)
+        f = self.f_rows
+        return self.speed[f] - self.speed_profile.limit_at(self.position[f])
+
     def rbd_margins(self) -> np.ndarray:
         """True gap - safe gap (5) [m] of every follower whose predecessor is on the network."""
         if not self.followers:

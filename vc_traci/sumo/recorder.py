@@ -38,6 +38,7 @@ class RunRecorder:
         self.stops: list[tuple] = []  # station, train, arrival, departure
         self.passes: list[tuple] = []  # station, train, time
         self.min_margin = np.inf
+        self.max_overspeed = -np.inf
         self._version = -1
         self._state: dict[str, list] = {}  # vid -> [next station index, dwelling since]
         self._prev_pos = np.zeros(0)
@@ -88,6 +89,7 @@ class RunRecorder:
             margins = vc.rbd_margins()
             if margins.size:
                 self.min_margin = min(self.min_margin, float(margins.min()))
+            self.max_overspeed = max(self.max_overspeed, float(vc.overspeed_mps().max()))
         n = len(self._ids)
         if n:
             self._stations(t, n)

@@ -45,14 +45,19 @@ class RouteGeometry:
         return 0.0
 
     def route(self, edges: tuple[str, ...]) -> dict:
-        """{'edge_start': {edge: s}, 'end': s_end, 'stations': [(id, s_start, s_end)]}."""
+        """{'edge_start': {edge: s}, 'end': s_end, 'stations': [(id, s_start, s_end)],
+        'limits': [(s, speed limit [m/s]) where the limit changes]}."""
         if edges in self._cache:
             return self._cache[edges]
         starts: dict[str, float] = {}
         s = 0.0
+        limits: list[tuple[float, float]] = []  # (start coordinate, speed limit) changes
         for i, edge in enumerate(edges):
             starts.setdefault(edge, s)
             lane = f"{edge}_0"
+            limit = self.api.lane.getMaxSpeed(lane)
+            if not limits or limits[-1][1] != limit:
+                limits.append((s, limit))
             s += self.api.lane.getLength(lane)
             if i + 1 < len(edges):
                 s += self._via_length(lane, edges[i + 1])
@@ -60,7 +65,7 @@ class RouteGeometry:
             ((sid, starts[e] + a, starts[e] + b) for sid, e, a, b in self.stops if e in starts),
             key=lambda x: x[2],
         )
-        info = {"edge_start": starts, "end": s, "stations": stations}
+        info = {"edge_start": starts, "end": s, "stations": stations, "limits": limits}
         self._cache[edges] = info
         return info
 

@@ -134,6 +134,9 @@ def run_scenario(
         if vc and recorder.min_margin < float("inf")
         else None,
         "collisions": count_collisions(sumo_dir / "collisions.xml"),
+        "max_follower_overspeed_mps": recorder.max_overspeed
+        if vc and recorder.max_overspeed > -float("inf")
+        else None,
         "infeasible_steps": listener.infeasible_steps,
         "wall_s": wall_s,
         "sim_s": sim_s,
