@@ -162,10 +162,13 @@ class FollowerController:
             # Reference from the worst the predecessor can have done since its packet; the
             # delay-aware switch (12) only beyond tau_max (a longer delay than designed for).
             age = np.zeros_like(speed_mps) if age_s is None else np.asarray(age_s, dtype=float)
-            pred_position_m, pred_speed_mps = discrete_barriers.worst_case_predecessor(
-                rx_position_m, rx_speed_mps, age, self.pred_emergency_brake, dt_s, extra_steps=0
-            )
-            stale = age > p.tau_max_s + 0.5 * dt_s
+            if age.any():
+                pred_position_m, pred_speed_mps = discrete_barriers.worst_case_predecessor(
+                    rx_position_m, rx_speed_mps, age, self.pred_emergency_brake, dt_s, 0
+                )
+                stale = age > p.tau_max_s + 0.5 * dt_s
+            else:  # fresh packets (the common case): the worst state now is the received one
+                stale = np.zeros(len(age), dtype=bool)
         force_max = self.force_max_n
         if speed_limit_mps is not None:
             cap = r + f.mass_kg * (speed_limit_mps - speed_mps) / dt_s
@@ -189,7 +192,7 @@ class FollowerController:
         force_ref = reference.reference_force(a_ref, r, f.mass_kg, force_min, force_max)
         if discrete:
             ub_rbd, ub_standstill = self._discrete_bounds(
-                position_m, speed_mps, rx_position_m, rx_speed_mps, age, r, dt_s
+                position_m, speed_mps, pred_position_m, pred_speed_mps, r, dt_s
             )
             sol = self.backend.solve(
                 force_ref, force_min, force_max, ub_rbd, ub_standstill, f.mass_kg
@@ -220,16 +223,12 @@ class FollowerController:
             force = np.where(sol.feasible, force, emergency)
         return ControlOutput(force, force_ref, sol.feasible, ub_rbd, ub_standstill, r, deviation)
 
-    def _discrete_bounds(
-        self, position_m, speed_mps, pred_position_m, pred_speed_mps, age_s, r, dt_s
-    ):
-        """Upper bounds on u from the next-step conditions (discrete formulation)."""
+    def _discrete_bounds(self, position_m, speed_mps, pred_now_m, pred_speed_now_mps, r, dt_s):
+        """Upper bounds on u from the next-step conditions (discrete formulation), given the
+        predecessor's worst state now; one more Euler step at EB gives its worst next state."""
         f = self.followers
-        age = 0.0 if age_s is None else age_s
-        p_next, v_next = discrete_barriers.worst_case_predecessor(
-            pred_position_m, pred_speed_mps, age, self.pred_emergency_brake, dt_s
-        )
-        free_gap = p_next - position_m - self.pred_length_m
+        v_next = np.maximum(pred_speed_now_mps - self.pred_emergency_brake * dt_s, 0.0)
+        free_gap = pred_now_m + v_next * dt_s - position_m - self.pred_length_m
         v_rbd, v_stand = discrete_barriers.next_step_speed_bounds(
             free_gap, v_next, f.service_brake, self.pred_emergency_brake, self.params.d0_m, dt_s
         )

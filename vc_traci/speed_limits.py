@@ -19,6 +19,12 @@ class SpeedProfile:
     def __init__(self, starts_m: np.ndarray, limits_mps: np.ndarray):
         self.starts_m = np.asarray(starts_m, dtype=float)  # (followers, segments), ascending
         self.limits_mps = np.asarray(limits_mps, dtype=float)
+        # A segment ends where the next one starts; padding segments never apply.
+        ends = np.concatenate(
+            [self.starts_m[:, 1:], np.full((len(self.starts_m), 1), np.inf)], axis=1
+        )
+        self._ends = np.where(np.isfinite(self.starts_m), ends, -np.inf)
+        self._limits_sq = self.limits_mps**2
 
     def allowed_speed(self, position_m, decel_mps2, ahead_m=0.0) -> np.ndarray:
         """Largest speed [m/s] from which every limit ahead is met braking at ``decel``.
@@ -27,16 +33,10 @@ class SpeedProfile:
         curve is evaluated from there, so the step's own travel is accounted for.
         """
         s = (np.asarray(position_m, dtype=float) + ahead_m)[:, None]
-        ahead = self.starts_m > s
-        dist = np.where(ahead, self.starts_m - s, 0.0)
-        curve = np.sqrt(self.limits_mps**2 + 2.0 * np.asarray(decel_mps2)[:, None] * dist)
-        # The current limit: the last segment that started at or before s.
-        current = ~ahead & np.isfinite(self.starts_m)
-        curve = np.where(ahead | current, curve, np.inf)
-        # Segments behind the current one do not apply any more.
-        idx = np.maximum(current.sum(axis=1) - 1, 0)
-        behind = np.arange(self.starts_m.shape[1])[None, :] < idx[:, None]
-        return np.where(behind, np.inf, curve).min(axis=1)
+        dist = np.maximum(self.starts_m - s, 0.0)  # 0 for the current segment
+        curve = np.sqrt(self._limits_sq + (2.0 * np.asarray(decel_mps2))[:, None] * dist)
+        # Only the current segment and those ahead apply (a segment behind has ended).
+        return np.where(self._ends > s, curve, np.inf).min(axis=1)
 
     def limit_at(self, position_m) -> np.ndarray:
         """The limit in force at ``position_m`` [m/s] (per follower)."""
