@@ -57,3 +57,10 @@ def test_compare_writes_table_and_figures(metro_copy, tmp_path):
     (out / "throughput.png").unlink()
     assert analysis_main([str(out)]) == 0
     assert (out / "throughput.png").exists()
+
+
+def test_saturated_scenario_keeps_every_controller_parameter(metro_copy, tmp_path):
+    s = load_scenario(metro_copy)
+    sat = load_scenario(write_saturated_scenario(s, tmp_path / "sat", "virtual_coupling", 2))
+    assert sat.controller == s.controller
+    assert sat.step_length_s == s.step_length_s and sat.train == s.train

@@ -168,16 +168,7 @@ def write_saturated_scenario(
 
 
 def _controller_table(s: Scenario) -> dict:
-    c = s.controller
-    return {
-        "d0_m": c.d0_m,
-        "eps_c_s": c.eps_c_s,
-        "cost_weight": c.cost_weight,
-        "class_k": c.class_k.kind,
-        "class_k_gain": c.class_k.gain,
-        "backend": c.backend,
-        "infeasible_braking": c.infeasible_braking,
-    }
+    return s.controller.as_mapping()
 
 
 def _toml(v) -> str:

@@ -78,6 +78,13 @@ class ControllerParams:
         except ConfigError as err:
             raise ConfigError(f"{prefix}{err.field}", err.problem, source) from None
 
+    def as_mapping(self) -> dict:
+        """The ``[controller]`` TOML table that :meth:`from_mapping` reads back."""
+        table = {f.name: getattr(self, f.name) for f in fields(self) if f.name != "class_k"}
+        table["class_k"] = self.class_k.kind
+        table["class_k_gain"] = self.class_k.gain
+        return table
+
 
 class ControlOutput(NamedTuple):
     """Per follower: the force to apply and what led to it (all [N] unless noted)."""
