@@ -72,3 +72,52 @@ def test_no_vc_baseline_leaves_every_train_to_sumo(metro_copy, tmp_path, capsys)
     # Fixed block: followers of one convoy are a block apart, far more than under VC.
     s02 = hw[hw.station == "S02"]
     assert s02.headway_s.min() > 30.0
+
+
+def test_heterogeneous_convoy_in_sumo(metro_copy, tmp_path):
+    """Different lengths, masses and braking rates within one convoy, per vType."""
+    rou = metro_copy / "metro.rou.xml"
+    text = rou.read_text()
+    vtype = re.search(r'<vType id="metro"[^>]*/>', text).group(0)
+    short = vtype.replace('id="metro"', 'id="metro_short"').replace('length="100"', 'length="80"')
+    long_ = vtype.replace('id="metro"', 'id="metro_long"').replace('length="100"', 'length="120"')
+    text = text.replace(vtype, "\n    ".join([vtype, short, long_]))
+    for c in range(12):
+        text = text.replace(
+            f'<vehicle id="c{c:02d}.1" type="metro"', f'<vehicle id="c{c:02d}.1" type="metro_short"'
+        )
+        text = re.sub(
+            rf'<vehicle id="c{c:02d}\.2" type="metro"( route="line" depart="[^"]*") '
+            r'departPos="[^"]*"',
+            rf'<vehicle id="c{c:02d}.2" type="metro_long"\1 departPos="240"',
+            text,
+        )
+    assert text.count('type="metro_long"') == 12 and text.count('type="metro_short"') == 12
+    rou.write_text(text)
+    toml = metro_copy / "vc.toml"
+    toml.write_text(
+        toml.read_text().replace(
+            "[convoys]",
+            """[trains.metro_short]
+length_m = 80.0
+mass_kg = 300000.0
+service_brake = 1.2
+emergency_brake = 1.6
+[trains.metro_long]
+length_m = 120.0
+mass_kg = 450000.0
+service_brake = 1.0
+emergency_brake = 1.5
+max_traction = 1.5
+[convoys]""",
+        )
+    )
+    shorten(metro_copy, 700.0)
+    out = tmp_path / "het"
+    assert main(["run", str(metro_copy), "--out", str(out), "--no-progress"]) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["collisions"] == 0
+    assert summary["min_rbd_margin_m"] >= -0.01
+    traj = pd.read_csv(out / "trajectory.csv")
+    c00 = traj[traj.train.str.startswith("c00.")].groupby("train").position.max()
+    assert c00["c00.0"] > 5000.0 and c00["c00.2"] > 5000.0  # the convoy runs together

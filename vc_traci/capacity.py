@@ -90,7 +90,12 @@ def write_saturated_scenario(
         raise ConfigError("convoy_size", f"must be >= 2, got {size}")
     lead_pos = float(template[0].get("departPos", "0"))
     d0_m = float((controller_overrides or {}).get("d0_m", scenario.controller.d0_m))
-    spacing_m = scenario.train.length_m + d0_m
+    # Front positions of a convoy standing d0 apart, each train with its own vType's length.
+    lengths = [
+        scenario.train_for(template[min(k, len(template) - 1)].get("type", "")).length_m
+        for k in range(size)
+    ]
+    fronts = [lead_pos - sum(lengths[:k]) - k * d0_m for k in range(size)]
 
     out_dir.mkdir(parents=True, exist_ok=True)
     root = ET.Element("routes")
@@ -106,7 +111,7 @@ def write_saturated_scenario(
             v.set("depart", repr(c * headway_s) if headway_s else "0")
             v.set("departSpeed", "0")
             if mode == "virtual_coupling":
-                v.set("departPos", repr(lead_pos - k * spacing_m))
+                v.set("departPos", repr(fronts[k]))
                 if k:
                     v.set("insertionChecks", "none")
             else:
@@ -144,6 +149,8 @@ def write_saturated_scenario(
     ]
     lines += [f"{k} = {_toml(v)}" for k, v in ctrl.items()]
     lines += ["[train]"] + [f"{k} = {v!r}" for k, v in scenario.train.as_dict().items()]
+    for vtype, params in scenario.trains.items():
+        lines += [f'[trains."{vtype}"]'] + [f"{k} = {v!r}" for k, v in params.as_dict().items()]
     lines += [
         "[convoys]",
         "explicit = ["

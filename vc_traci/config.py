@@ -36,6 +36,7 @@ _TOP_KEYS = {
     "station_policy",
     "controller",
     "train",
+    "trains",
     "convoys",
     "t2t",
 }
@@ -78,6 +79,11 @@ class Scenario:
     delays: tuple[DelaySpec, ...]
     vehicles: dict[str, VehicleInfo] = field(repr=False)
     station_policy: str = "convoy"
+    trains: dict[str, TrainParams] = field(default_factory=dict)  # per vType overrides
+
+    def train_for(self, vtype: str) -> TrainParams:
+        """The physics of a vType's trains: ``[trains.<vType>]``, else ``[train]``."""
+        return self.trains.get(vtype, self.train)
 
     @property
     def predecessor(self) -> dict[str, str]:
@@ -309,9 +315,26 @@ def load_scenario(path: str | Path) -> Scenario:
     controller = ControllerParams.from_mapping(data.get("controller", {}), src, "controller.")
     train = TrainParams.from_mapping(data.get("train", {}), src, "train.")
     check_follower_pair(train, train, "train.")
+    per_vtype = data.get("trains", {})
+    if not isinstance(per_vtype, dict):
+        raise ConfigError("trains", "must be a table of [trains.<vType>] tables", src)
+    trains = {}
+    for vtype, table in per_vtype.items():
+        if not isinstance(table, dict):
+            raise ConfigError(f"trains.{vtype}", "must be a table of train parameters", src)
+        trains[vtype] = TrainParams.from_mapping(
+            {**data.get("train", {}), **table}, src, f"trains.{vtype}."
+        )
     if "convoys" not in data:
         raise ConfigError("convoys", "missing: which trains form which convoy", src)
     convoys = _convoys(data["convoys"], vehicles, src)
+    for i, c in enumerate(convoys):
+        for j in range(1, len(c)):
+            check = [trains.get(vehicles[t].vtype, train) for t in (c[j], c[j - 1])]
+            try:
+                check_follower_pair(check[0], check[1])
+            except ConfigError as err:
+                raise ConfigError(f"convoys[{i}][{j}]", f"{c[j]!r}: {err.problem}", src) from None
 
     delays = []
     followers = {c[i] for c in convoys for i in range(1, len(c))}
@@ -351,4 +374,5 @@ def load_scenario(path: str | Path) -> Scenario:
         tuple(delays),
         vehicles,
         policy,
+        trains,
     )

@@ -69,12 +69,11 @@ class VirtualCouplingListener(StepListener):
             self._c.VAR_LANEPOSITION,
         ]
         self.predecessor_of = scenario.predecessor
-        self.params = scenario.train
-        self._train_arrays = train.TrainArrays.stack([self.params])
         # Tracked vehicles (all on the network) and their static data.
         self.ids: list[str] = []
         self.base_m: dict[str, float] = {}  # depart lane position
         self.max_speed: dict[str, float] = {}  # vType maxSpeed [m/s]
+        self.train_of: dict[str, train.TrainParams] = {}  # by vehicle, from its vType (kept)
         self.route_info: dict[str, dict] = {}
         # Followers under control, in link order.
         self.followers: list[str] = []
@@ -103,12 +102,16 @@ class VirtualCouplingListener(StepListener):
         self.base_m[vid] = api.vehicle.getLanePosition(vid)
         self.max_speed[vid] = api.vehicle.getMaxSpeed(vid)
         self.route_info[vid] = self.geometry.route(tuple(api.vehicle.getRoute(vid)))
+        vtype = api.vehicle.getTypeID(vid)
+        self.train_of[vid] = self.scenario.train_for(vtype)
         if self.control and vid in self.predecessor_of:
-            length = api.vehicle.getLength(vid)
-            if abs(length - self.params.length_m) > 1e-6:
+            length, expected = api.vehicle.getLength(vid), self.train_of[vid].length_m
+            if abs(length - expected) > 1e-6:
                 raise ConfigError(
-                    "train.length_m",
-                    f"{self.params.length_m} m but SUMO's vehicle {vid!r} is {length} m long",
+                    f"trains.{vtype}.length_m"
+                    if vtype in self.scenario.trains
+                    else "train.length_m",
+                    f"{expected} m but SUMO's vehicle {vid!r} (vType {vtype!r}) is {length} m long",
                     str(self.scenario.config_file),
                 )
             # Speed mode 0: SUMO applies the commanded speed exactly; its stops would override
@@ -161,16 +164,18 @@ class VirtualCouplingListener(StepListener):
                 self.route_info[f]["end"]
                 + self.scenario.controller.d0_m
                 + VIRTUAL_STOP_MARGIN_M
-                + self.params.length_m
+                + self.train_of[self.predecessor_of[f]].length_m
                 for f in self.followers
             ],
             dtype=float,
         )
-        self.follower_params = self._train_arrays.take(np.zeros(n, dtype=int))
+        # Heterogeneous convoys: every follower and predecessor has its own vType's physics.
+        self.follower_params = train.TrainArrays.stack([self.train_of[f] for f in self.followers])
+        preds = [self.train_of[self.predecessor_of[f]] for f in self.followers]
+        self.pred_length_m = np.array([t.length_m for t in preds], dtype=float)
+        self.pred_emergency_brake = np.array([t.emergency_brake for t in preds], dtype=float)
         self.controller.set_followers(
-            self.follower_params,
-            np.full(n, self.params.length_m),
-            np.full(n, self.params.emergency_brake),
+            self.follower_params, self.pred_length_m, self.pred_emergency_brake
         )
         if self.control and self.scenario.station_policy == "sequential":
             self._rebuild_stops()
@@ -291,14 +296,19 @@ class VirtualCouplingListener(StepListener):
         if self._all_real and out is not None and not rx.stale.any():
             # Fresh packets are this step's true states: the controller's deviation is the margin.
             return out.deviation_m
-        real = self.p_rows >= 0
+        _, gap, safe = self.true_spacing()
+        return gap - safe
+
+    def true_spacing(self):
+        """(follower indices with a real predecessor, true gap (4), safe gap (5)) [m]."""
+        real = np.flatnonzero(self.p_rows >= 0)
         f, p = self.f_rows[real], self.p_rows[real]
-        gap = spacing.gap(self.position[p], self.position[f], self.params.length_m)
+        gap = spacing.gap(self.position[p], self.position[f], self.pred_length_m[real])
         safe = spacing.safe_gap(
             self.speed[f],
             self.speed[p],
-            self.params.service_brake,
-            self.params.emergency_brake,
+            self.follower_params.service_brake[real],
+            self.pred_emergency_brake[real],
             self.scenario.controller.d0_m,
         )
-        return gap - safe
+        return real, gap, safe

@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from .. import spacing, train
+from .. import train
 from ..standalone import TRAJECTORY_COLUMNS
 from .plugin import VirtualCouplingListener
 from .routes import station_arrays
@@ -42,8 +42,7 @@ class RunRecorder:
         self._version = -1
         self._state: dict[str, list] = {}  # vid -> [next station index, dwelling since]
         self._prev_pos = np.zeros(0)
-        self._mass = listener.params.mass_kg
-        self._arrays = train.TrainArrays.stack([listener.params])
+        self._physics_version = -1
 
     def _sync(self) -> None:
         vc = self.vc
@@ -133,9 +132,10 @@ class RunRecorder:
         c = vc._c
         n = len(self._ids)
         nan = np.full(n, np.nan)
-        force = self._mass * vc.accel + train.resistance(
-            vc.speed, self._arrays.take(np.zeros(n, int))
-        )
+        if self._physics_version != vc.membership_version:
+            self._physics = train.TrainArrays.stack([vc.train_of[v] for v in self._ids])
+            self._physics_version = vc.membership_version
+        force = self._physics.mass_kg * vc.accel + train.resistance(vc.speed, self._physics)
         sample = {
             "time": np.full(n, t),
             "train": list(self._ids),
@@ -166,17 +166,9 @@ class RunRecorder:
             sample["pred_speed_rx"][f] = rx.speed_mps
             sample["pred_accel_rx"][f] = rx.accel_mps2
             sample["delayed"][f] = rx.stale
-            real = vc.p_rows >= 0
-            fr, pr = f[real], vc.p_rows[real]
-            p = vc.params
-            sample["gap"][fr] = spacing.gap(vc.position[pr], vc.position[fr], p.length_m)
-            sample["safe_gap"][fr] = spacing.safe_gap(
-                vc.speed[fr],
-                vc.speed[pr],
-                p.service_brake,
-                p.emergency_brake,
-                vc.scenario.controller.d0_m,
-            )
+            real, gap, safe = vc.true_spacing()
+            sample["gap"][f[real]] = gap
+            sample["safe_gap"][f[real]] = safe
         self.samples.append(sample)
 
     def finish(self) -> None:
