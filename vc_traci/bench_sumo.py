@@ -8,41 +8,32 @@ from __future__ import annotations
 
 import json
 import statistics
-import subprocess
 import sys
 import tempfile
 
-_CHILD = """
-import json, sys
-from vc_traci.config import load_scenario
-from vc_traci.sumo.runner import run_scenario
-import dataclasses
-s = load_scenario(sys.argv[1])
-if sys.argv[4] != "none":
-    s = dataclasses.replace(s, end_s=float(sys.argv[4]))
-r = run_scenario(s, sys.argv[2], vc=sys.argv[3] == "vc", progress=False,
-                 extra_sumo_args=["--no-warnings", "true"])
-print(json.dumps({"wall_s": r.summary["wall_s"], "sim_s": r.summary["sim_s"]}))
-"""
+from .isolation import run_json_child
+
+
+def _child(scenario: str, out: str, mode: str, end: str) -> dict:
+    """One timed run (in the child interpreter)."""
+    import dataclasses
+
+    from .config import load_scenario
+    from .sumo.runner import run_scenario
+
+    s = load_scenario(scenario)
+    if end != "none":
+        s = dataclasses.replace(s, end_s=float(end))
+    r = run_scenario(
+        s, out, vc=mode == "vc", progress=False, extra_sumo_args=["--no-warnings", "true"]
+    )
+    return {"wall_s": r.summary["wall_s"], "sim_s": r.summary["sim_s"]}
 
 
 def _one(scenario: str, vc: bool, end_s) -> dict:
     with tempfile.TemporaryDirectory() as out:
-        proc = subprocess.run(
-            [
-                sys.executable,
-                "-c",
-                _CHILD,
-                scenario,
-                out,
-                "vc" if vc else "novc",
-                "none" if end_s is None else repr(end_s),
-            ],
-            capture_output=True,
-            text=True,
-            check=True,
-        )
-    return json.loads(proc.stdout.strip().splitlines()[-1])
+        args = [scenario, out, "vc" if vc else "novc", "none" if end_s is None else repr(end_s)]
+        return run_json_child("vc_traci.bench_sumo", args, "benchmark run")
 
 
 def run_ratio_bench(scenario: str, repeats: int = 3, end_s=None) -> dict:
@@ -67,3 +58,7 @@ def format_ratio(r: dict) -> str:
         lines.append(f"{i:4d} {a:10.2f} {b:13.2f} {q:6.2f}")
     lines.append(f"median ratio vc / no-vc = {r['median_ratio']:.2f} (target <= 1.5)")
     return "\n".join(lines)
+
+
+if __name__ == "__main__":  # child entry point of _one
+    print(json.dumps(_child(*sys.argv[1:5])))

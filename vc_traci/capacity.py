@@ -23,7 +23,6 @@ from __future__ import annotations
 import copy
 import json
 import shutil
-import subprocess
 import sys
 import xml.etree.ElementTree as ET
 from dataclasses import replace
@@ -31,7 +30,8 @@ from pathlib import Path
 
 from . import atomic
 from .config import Scenario, load_scenario, read_sumocfg
-from .errors import ConfigError, VcTraciError
+from .errors import ConfigError
+from .isolation import run_json_child
 
 MODES = ("fixed_block", "moving_block", "virtual_coupling")
 STATION_POLICIES = ("convoy", "sequential")
@@ -199,20 +199,8 @@ def run_mode(folder: str, out: str, mode: str, vc_signalling: str = "fixed_block
 
 
 def run_in_child(folder: str, out: str, mode: str, vc_signalling: str = "fixed_block") -> dict:
-    """``run_mode`` in a fresh interpreter (a subprocess, so it works from any script, with no
-    ``if __name__ == "__main__"`` guard needed, and inside daemonic workers)."""
-    code = (
-        "import json, sys; from vc_traci.capacity import run_mode; "
-        "print(json.dumps(run_mode(*sys.argv[1:4])))"
-    )
-    proc = subprocess.run(
-        [sys.executable, "-c", code, folder, out, mode], capture_output=True, text=True
-    )
-    lines = proc.stdout.strip().splitlines()
-    if proc.returncode != 0 or not lines:
-        tail = (proc.stderr.strip().splitlines() or ["no output"])[-1]
-        raise VcTraciError(f"{mode} run failed: {tail}")
-    return json.loads(lines[-1])
+    """``run_mode`` in a fresh interpreter (:mod:`vc_traci.isolation`)."""
+    return run_json_child("vc_traci.capacity", [folder, out, mode, vc_signalling], f"{mode} run")
 
 
 def compare(
@@ -298,3 +286,7 @@ def ratio_table(table) -> str:
         "passes in the saturated hour"
     )
     return "\n".join(lines)
+
+
+if __name__ == "__main__":  # child entry point of run_in_child
+    print(json.dumps(run_mode(*sys.argv[1:5])))

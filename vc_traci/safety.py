@@ -11,7 +11,6 @@ tau_max) run with the discrete formulation and are reported in ``faults.csv``.
 from __future__ import annotations
 
 import json
-import subprocess
 import sys
 from dataclasses import replace
 from pathlib import Path
@@ -23,7 +22,7 @@ from . import atomic
 from .barriers import ClassK
 from .channel import CombinedDelays, DelayEpisode, DelayEpisodes, RandomDelays
 from .controller import ControllerParams
-from .errors import VcTraciError
+from .isolation import run_json_child
 from .paper import PAPER_CASES
 from .standalone import LeaderProfile, simulate_convoys
 from .train import TrainParams
@@ -64,16 +63,11 @@ def paper_row(case: str, dt: float, formulation: str) -> dict:
 
 def sumo_row(scenario_path: str, dt: float, formulation: str) -> dict:
     """One SUMO run in a child interpreter (libsumo: one simulation per process)."""
-    proc = subprocess.run(
-        [sys.executable, "-m", "vc_traci.safety", scenario_path, repr(dt), formulation],
-        capture_output=True,
-        text=True,
+    s = run_json_child(
+        "vc_traci.safety",
+        [scenario_path, repr(dt), formulation],
+        f"{scenario_path} at dt {dt} ({formulation})",
     )
-    lines = proc.stdout.strip().splitlines()
-    if proc.returncode != 0 or not lines:
-        tail = (proc.stderr.strip().splitlines() or ["no output"])[-1]
-        raise VcTraciError(f"{scenario_path} at dt {dt} ({formulation}) failed: {tail}")
-    s = json.loads(lines[-1])
     return {
         "scenario": Path(scenario_path).name,
         "dt": dt,

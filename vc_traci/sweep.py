@@ -27,7 +27,6 @@ import hashlib
 import itertools
 import json
 import os
-import subprocess
 import sys
 import tempfile
 from concurrent.futures import ThreadPoolExecutor, as_completed
@@ -35,6 +34,7 @@ from pathlib import Path
 
 from .config import _number, _read_toml
 from .errors import ConfigError, VcTraciError
+from .isolation import run_json_child
 
 GRID_KEYS = {
     "convoy_size": int,
@@ -185,16 +185,9 @@ def run_point(scenario_path: str, point: dict, work_dir: str) -> dict:
 def run_point_isolated(scenario_path: str, point: dict) -> dict:
     """``run_point`` in a child interpreter (works inside daemonic Dask workers too)."""
     with tempfile.TemporaryDirectory(prefix="vc_sweep_") as work:
-        proc = subprocess.run(
-            [sys.executable, "-m", "vc_traci.sweep", scenario_path, json.dumps(point), work],
-            capture_output=True,
-            text=True,
+        return run_json_child(
+            "vc_traci.sweep", [scenario_path, json.dumps(point), work], f"run {point['run_id']}"
         )
-    lines = proc.stdout.strip().splitlines()
-    if proc.returncode != 0 or not lines:
-        tail = (proc.stderr.strip().splitlines() or ["no output"])[-1]
-        raise VcTraciError(f"run {point['run_id']} failed: {tail}")
-    return json.loads(lines[-1])
 
 
 def read_results(path: Path) -> list[dict]:
