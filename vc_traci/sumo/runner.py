@@ -96,6 +96,7 @@ def run_scenario(
                 last = now
         sim_s = api.simulation.getTime()
         if bar is not None:
+            bar.total = max(sim_s, 1e-9)  # every vehicle arrived before the configured end
             bar.update(max(sim_s - last, 0.0))
             bar.close()
         recorder.finish()
