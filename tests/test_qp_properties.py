@@ -1,6 +1,7 @@
 """Property tests: the exact and OSQP backends agree, and (18)/(21) hold at the returned force."""
 
 import numpy as np
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
@@ -122,3 +123,36 @@ def test_barrier_bounds_vectorised_equal_scalar():
         for i in range(5)
     ]
     np.testing.assert_allclose(batch, single)
+
+
+def test_slack_relaxed_hand_values():
+    one = np.array([1.0])
+    # Bounds 50 and 80, reference 100, H = rho = 1: stationary point (100 + 50) / 2 = 75.
+    u = qp.slack_relaxed(100 * one, -1e3 * one, 1e3 * one, 50 * one, 80 * one, 1.0, 1.0)
+    assert u[0] == pytest.approx(75.0)
+    # Above both bounds: (100 + (50 + 55)) / 3.
+    u = qp.slack_relaxed(100 * one, -1e3 * one, 1e3 * one, 50 * one, 55 * one, 1.0, 1.0)
+    assert u[0] == pytest.approx(205.0 / 3.0)
+    # Infeasible hard QP, rho >> H: full braking, as the fallback.
+    u = qp.slack_relaxed(100 * one, -766e3 * one, 766e3 * one, -1e6 * one, 0 * one, 1.0, 1e4)
+    assert u[0] == -766e3
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.floats(-5, 5), st.floats(-5, 5), st.floats(-5, 5), st.floats(0.01, 100))
+def test_slack_relaxed_minimises_its_objective(u_ref, ub1, ub2, rho):
+    grid = np.linspace(-2.0, 2.0, 40001)
+    cost = (grid - u_ref) ** 2 + rho * (
+        np.maximum(grid - ub1, 0) ** 2 + np.maximum(grid - ub2, 0) ** 2
+    )
+    u = qp.slack_relaxed(
+        np.array([u_ref]),
+        np.array([-2.0]),
+        np.array([2.0]),
+        np.array([ub1]),
+        np.array([ub2]),
+        1.0,
+        rho,
+    )[0]
+    best = grid[np.argmin(cost)]
+    assert abs(u - best) <= 2e-4 + 1e-9

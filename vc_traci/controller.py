@@ -16,7 +16,7 @@ from . import barriers, discrete_barriers, qp, reference, spacing, train
 from .barriers import ClassK
 from .errors import ConfigError
 
-INFEASIBLE_BRAKING = ("full", "emergency")
+INFEASIBLE_BRAKING = ("full", "emergency", "slack")
 FORMULATIONS = ("paper", "discrete")
 
 
@@ -27,7 +27,9 @@ class ControllerParams:
     d0_m: standstill margin d0 [m]; eps_c_s: convergence time eps_c [s]; cost_weight: H in (22);
     class_k: alpha in (17)/(19); backend: ``exact`` or ``osqp``; infeasible_braking: what an
     infeasible follower applies, ``full`` (-M B, the mechanical limit (3)) or ``emergency``
-    (deceleration EB_i, u = max(-M B, r - M EB_i)): the rate its own follower's RBD (6) assumes.
+    (deceleration EB_i, u = max(-M B, r - M EB_i)): the rate its own follower's RBD (6) assumes,
+    or ``slack`` (the slack-relaxed QP of the paper's Remark, slack weight rho = slack_weight H,
+    :func:`vc_traci.qp.slack_relaxed`).
     """
 
     d0_m: float = 10.0
@@ -36,11 +38,12 @@ class ControllerParams:
     class_k: ClassK = field(default_factory=ClassK)
     backend: str = "exact"
     infeasible_braking: str = "full"
+    slack_weight: float = 1e4
     formulation: str = "paper"
     tau_max_s: float = 0.4
 
     def __post_init__(self) -> None:
-        for name in ("d0_m", "eps_c_s", "cost_weight", "tau_max_s"):
+        for name in ("d0_m", "eps_c_s", "cost_weight", "tau_max_s", "slack_weight"):
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, (int, float)):
                 raise ConfigError(name, f"must be a number, got {value!r}")
@@ -204,8 +207,11 @@ class FollowerController:
             sol = self.backend.solve(
                 force_ref, force_min, force_max, ub_rbd, ub_standstill, f.mass_kg
             )
+            force = self._infeasible_force(
+                sol, force_ref, force_min, force_max, ub_rbd, ub_standstill, r
+            )
             return ControlOutput(
-                sol.force_n, force_ref, sol.feasible, ub_rbd, ub_standstill, r, deviation
+                force, force_ref, sol.feasible, ub_rbd, ub_standstill, r, deviation
             )
         ub_rbd, _, _ = barriers.rbd_barrier_bound(
             b1,
@@ -224,11 +230,31 @@ class FollowerController:
         sol = self.backend.solve(
             force_ref, self.force_min_n, force_max, ub_rbd, ub_standstill, f.mass_kg
         )
-        force = sol.force_n
-        if p.infeasible_braking == "emergency":
-            emergency = np.maximum(self.force_min_n, r - f.mass_kg * f.emergency_brake)
-            force = np.where(sol.feasible, force, emergency)
+        force = self._infeasible_force(
+            sol, force_ref, self.force_min_n, force_max, ub_rbd, ub_standstill, r
+        )
         return ControlOutput(force, force_ref, sol.feasible, ub_rbd, ub_standstill, r, deviation)
+
+    def _infeasible_force(self, sol, force_ref, force_min, force_max, ub_rbd, ub_standstill, r):
+        """The QP's force, with infeasible followers handled as ``infeasible_braking`` says
+        (the backends already give them ``force_min``: full braking)."""
+        p, f = self.params, self.followers
+        if sol.feasible.all() or p.infeasible_braking == "full":
+            return sol.force_n
+        if p.infeasible_braking == "emergency":
+            fallback = np.maximum(force_min, r - f.mass_kg * f.emergency_brake)
+        else:
+            ref = np.nan_to_num(force_ref, nan=-np.inf)  # no data: brake
+            fallback = qp.slack_relaxed(
+                ref,
+                force_min,
+                force_max,
+                np.nan_to_num(ub_rbd, nan=-np.inf),
+                np.nan_to_num(ub_standstill, nan=-np.inf),
+                p.cost_weight,
+                p.slack_weight * p.cost_weight,
+            )
+        return np.where(sol.feasible, sol.force_n, fallback)
 
     def _discrete_bounds(self, position_m, speed_mps, pred_now_m, pred_speed_now_mps, r, dt_s):
         """Upper bounds on u from the next-step conditions (discrete formulation), given the

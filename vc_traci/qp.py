@@ -36,6 +36,35 @@ def feasible_mask(force_min_n, ub_rbd_n, ub_standstill_n):
     return np.minimum(ub_rbd_n, ub_standstill_n) >= force_min_n
 
 
+def slack_relaxed(
+    force_ref_n,
+    force_min_n,
+    force_max_n,
+    ub_rbd_n,
+    ub_standstill_n,
+    cost_weight: float,
+    slack_weight: float,
+):
+    """Closed-form solution of the slack-relaxed QP (the paper's Remark after (22)):
+
+        min_u  H (u - u_ref)^2 + rho (s1^2 + s2^2)   s.t.  -M B <= u <= M T,  u <= ub_j + s_j,
+                                                            s_j >= 0,
+
+    i.e. minimise the convex piecewise quadratic H (u - u_ref)^2 + rho sum_j max(u - ub_j, 0)^2
+    over the box. With b_lo <= b_hi the two bounds, the stationary point lies in one of
+    u <= b_lo: u_ref; [b_lo, b_hi]: (H u_ref + rho b_lo) / (H + rho);
+    u >= b_hi: (H u_ref + rho (b_lo + b_hi)) / (H + 2 rho). Always feasible; where the hard QP
+    is infeasible (b_lo < -M B) and rho >> H the answer is -M B, the same as full braking.
+    """
+    lo = np.minimum(ub_rbd_n, ub_standstill_n)
+    hi = np.maximum(ub_rbd_n, ub_standstill_n)
+    h, rho = cost_weight, slack_weight
+    with np.errstate(over="ignore", invalid="ignore"):  # only on infeasible steps; inf bounds
+        u = np.where(force_ref_n <= lo, force_ref_n, (h * force_ref_n + rho * lo) / (h + rho))
+        u = np.where(u > hi, (h * force_ref_n + rho * (lo + hi)) / (h + 2.0 * rho), u)
+    return np.minimum(np.maximum(u, force_min_n), force_max_n)
+
+
 class ExactQP:
     """Closed-form solution of the separable QP (22)."""
 
