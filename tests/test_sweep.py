@@ -63,3 +63,15 @@ def test_resume_skips_finished_runs(tmp_path, metro_copy):
     assert float(new["trains_per_h"]) > 0 and new["collisions"] == "0"
     again = sweep.run_sweep(spec_path, out, workers=1, progress=False)
     assert (again["skipped"], again["ran"]) == (2, 0)
+
+
+def test_sweep_on_a_dask_cluster(tmp_path, metro_copy):
+    """Runs go to a Dask scheduler (optional extra; skipped without dask.distributed)."""
+    distributed = pytest.importorskip("dask.distributed")
+    spec_path = write_spec(tmp_path, metro_copy)
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  dashboard_address=None) as cluster:
+        r = sweep.run_sweep(spec_path, tmp_path / "dask", scheduler=cluster.scheduler_address,
+                            progress=False)
+    assert (r["ran"], r["failed"]) == (2, [])
+    assert len(sweep.read_results(tmp_path / "dask" / "results.csv")) == 2
