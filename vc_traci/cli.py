@@ -44,14 +44,10 @@ def _cmd_paper(args) -> int:
 
 
 def _cmd_bench(args) -> int:
-    from .bench import bench_json, format_bench, run_bench
+    from .bench import SIZES, bench_json, format_bench, run_bench
 
-    sizes = tuple(args.sizes) if args.sizes else None
-    results = (
-        run_bench(sizes, steps=args.steps, repeats=args.repeats)
-        if sizes
-        else run_bench(steps=args.steps, repeats=args.repeats)
-    )
+    sizes = tuple(args.sizes) if args.sizes else SIZES
+    results = run_bench(sizes, steps=args.steps, repeats=args.repeats)
     print(format_bench(results))
     if args.json:
         print(bench_json(results))
