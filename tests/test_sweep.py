@@ -69,9 +69,11 @@ def test_sweep_on_a_dask_cluster(tmp_path, metro_copy):
     """Runs go to a Dask scheduler (optional extra; skipped without dask.distributed)."""
     distributed = pytest.importorskip("dask.distributed")
     spec_path = write_spec(tmp_path, metro_copy)
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                                  dashboard_address=None) as cluster:
-        r = sweep.run_sweep(spec_path, tmp_path / "dask", scheduler=cluster.scheduler_address,
-                            progress=False)
+    with distributed.LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
+    ) as cluster:
+        r = sweep.run_sweep(
+            spec_path, tmp_path / "dask", scheduler=cluster.scheduler_address, progress=False
+        )
     assert (r["ran"], r["failed"]) == (2, [])
     assert len(sweep.read_results(tmp_path / "dask" / "results.csv")) == 2
