@@ -35,7 +35,7 @@ from ..controller import ControlOutput, FollowerController
 from ..errors import ConfigError
 from ..speed_limits import SpeedProfile
 from ..stopping import StationStops
-from .routes import RouteGeometry
+from .routes import RouteGeometry, padded
 
 _log = logging.getLogger(__name__)
 
@@ -145,19 +145,15 @@ class VirtualCouplingListener(StepListener):
                 if d.follower in link_of
             ]
         )
-        n = len(self.followers)
         self.follower_max_speed = np.array([self.max_speed[f] for f in self.followers], float)
         self.f_rows = np.array([self.row_of[f] for f in self.followers], dtype=int)
         self.p_rows = np.array(
             [self.row_of.get(self.predecessor_of[f], -1) for f in self.followers], dtype=int
         )
         self._all_real = bool(np.all(self.p_rows >= 0)) and len(self.ids) > 0
-        width = max([len(self.route_info[f]["limits"]) for f in self.followers] + [1])
-        starts, limits = np.full((n, width), np.inf), np.zeros((n, width))
-        for j, f in enumerate(self.followers):
-            for k, (start, limit) in enumerate(self.route_info[f]["limits"]):
-                starts[j, k], limits[j, k] = start, limit
-        self.speed_profile = SpeedProfile(starts, limits)
+        self.speed_profile = SpeedProfile(
+            *padded([self.route_info[f]["limits"] for f in self.followers], (np.inf, 0.0))
+        )
         # Virtual stopped predecessor beyond the route end, for followers whose one has left.
         self.virtual_front = np.array(
             [
@@ -185,12 +181,7 @@ class VirtualCouplingListener(StepListener):
         if self.stops is not None:
             for j, f in enumerate(self._stop_followers):
                 self._stop_state[f] = (int(self.stops.next[j]), float(self.stops.dwell_until[j]))
-        width = max([len(self.stop_plan[f]) for f in self.followers] + [1])
-        n = len(self.followers)
-        points, dwell = np.full((n, width), np.inf), np.zeros((n, width))
-        for j, f in enumerate(self.followers):
-            for k, (point, duration) in enumerate(self.stop_plan[f]):
-                points[j, k], dwell[j, k] = point, duration
+        points, dwell = padded([self.stop_plan[f] for f in self.followers], (np.inf, 0.0))
         state = [self._stop_state.get(f, (0, np.nan)) for f in self.followers]
         self.stops = StationStops(
             points,

@@ -44,6 +44,14 @@ class RouteGeometry:
             return total
         return 0.0
 
+    def station_positions(self) -> dict[str, float]:
+        """Station id -> platform end coordinate on the first route seen that serves it [m]."""
+        positions: dict[str, float] = {}
+        for info in self._cache.values():
+            for sid, _, end in info["stations"]:
+                positions.setdefault(sid, end)
+        return positions
+
     def route(self, edges: tuple[str, ...]) -> dict:
         """{'edge_start': {edge: s}, 'end': s_end, 'stations': [(id, s_start, s_end)],
         'limits': [(s, speed limit [m/s]) where the limit changes]}."""
@@ -70,14 +78,24 @@ class RouteGeometry:
         return info
 
 
-def station_arrays(infos: list[dict], width: int | None = None):
+def padded(rows: list[list[tuple]], fills: tuple) -> tuple[np.ndarray, ...]:
+    """Ragged per-vehicle lists of tuples as padded 2-D arrays, one per tuple field.
+
+    ``fills`` gives each field's padding value (its dtype follows: a str fill makes an object
+    array). At least one column, so empty lists still index.
+    """
+    width = max([len(r) for r in rows] + [1])
+    out = [
+        np.full((len(rows), width), fill, dtype=object if isinstance(fill, str) else float)
+        for fill in fills
+    ]
+    for i, row in enumerate(rows):
+        for k, values in enumerate(row):
+            for a, v in zip(out, values, strict=True):
+                a[i, k] = v
+    return tuple(out)
+
+
+def station_arrays(infos: list[dict]):
     """Per vehicle padded arrays of station ids, platform start and end coordinates."""
-    width = width or max((len(i["stations"]) for i in infos), default=0)
-    width = max(width, 1)
-    start = np.full((len(infos), width), np.inf)
-    end = np.full((len(infos), width), np.inf)
-    ids = np.full((len(infos), width), "", dtype=object)
-    for r, info in enumerate(infos):
-        for k, (sid, a, b) in enumerate(info["stations"]):
-            ids[r, k], start[r, k], end[r, k] = sid, a, b
-    return ids, start, end
+    return padded([i["stations"] for i in infos], ("", np.inf, np.inf))

@@ -118,14 +118,11 @@ def run_scenario(
     stops = metrics.station_table(recorder.stop_events(), convoy_of)
     passes = recorder.pass_events()
     headways = metrics.headway_table(passes)
-    order = [
-        s[0] for s in sorted(listener.geometry.stops, key=lambda s: _station_rank(s, listener))
-    ]
-    stations = metrics.station_summary(
-        passes, convoy_of, [s for s in order if s in set(passes["station"])]
-    )
+    positions = listener.geometry.station_positions()
+    order = sorted(set(passes["station"]), key=lambda sid: positions.get(sid, float("inf")))
+    stations = metrics.station_summary(passes, convoy_of, order)
     for st in stations:
-        st["position_m"] = _station_rank((st["station"],), listener)
+        st["position_m"] = positions.get(st["station"])
     summary = {
         "mode": "virtual_coupling" if vc else "sumo_rail",
         "scenario": str(scenario.folder),
@@ -150,15 +147,6 @@ def run_scenario(
     atomic.write_csv(out_dir / "headways.csv", headways)
     atomic.write_json(out_dir / "summary.json", summary)
     return RunResult(out_dir, summary, recorder)
-
-
-def _station_rank(stop, listener) -> float:
-    """Order stations along the line by their coordinate on the first route that has them."""
-    for info in listener.geometry._cache.values():
-        for sid, _, end in info["stations"]:
-            if sid == stop[0]:
-                return end
-    return float("inf")
 
 
 def _progress(total, enabled: bool):
