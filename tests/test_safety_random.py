@@ -6,6 +6,7 @@ packet loss and delay episodes longer than tau_max. 12 examples: 1,200 leader pr
 """
 
 import numpy as np
+import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -70,11 +71,58 @@ def test_discrete_formulation_keeps_rbd_under_faults(formation, seed, dt, tau_ma
         delays=delays,
         record=False,
     )
-    followers = np.isfinite(r.min_margin_m)
-    worst = int(np.argmin(np.where(followers, r.min_margin_m, np.inf)))
+    assert_safe(r, f"dt {dt}, tau_max {tau_max:.3f}, loss {loss:.3f}, long tau {long_tau:.2f}")
+
+
+def assert_safe(r, context: str = "") -> None:
+    """Zero collisions and true RBD margin >= -0.01 m for *every* follower; a follower whose
+    margin is NaN (its state was lost) or any non-finite state fails, it is never dropped."""
+    followers = r.is_follower
+    assert followers.sum() > 0
+    margins = r.min_margin_m[followers]
+    assert np.isfinite(margins).all(), f"non-finite RBD margin for {np.isnan(margins).sum()} trains"
+    assert r.all_finite, "a train's state became non-finite"
+    worst = int(np.flatnonzero(followers)[np.argmin(margins)])
     assert r.collisions.sum() == 0, f"collisions {r.collisions.sum()}, worst train {worst}"
-    assert r.min_margin_m[followers].min() >= -0.01, (
-        f"min RBD margin {r.min_margin_m[worst]:.4f} m at train {r.train_labels[worst]} "
-        f"(dt {dt}, tau_max {tau_max:.3f}, loss {loss:.3f}, long tau {long_tau:.2f}, seed {seed})"
+    assert margins.min() >= -0.01, (
+        f"min RBD margin {r.min_margin_m[worst]:.4f} m at train {r.train_labels[worst]} ({context})"
     )
-    assert np.isfinite(r.columns.get("position", np.zeros(1))).all()
+
+
+def test_the_check_fails_on_a_nan_follower(monkeypatch):
+    """The suite's check can fail: a controller that returns NaN for one follower is caught
+    (before, NaN followers were dropped by ``np.isfinite(min_margin)``)."""
+    from vc_traci import controller as ctrl_module
+
+    real_step = ctrl_module.FollowerController.step
+
+    def broken(self, *args, **kwargs):
+        out = real_step(self, *args, **kwargs)
+        force = out.force_n.copy()
+        force[-1] = np.nan
+        return out._replace(force_n=force)
+
+    monkeypatch.setattr(ctrl_module.FollowerController, "step", broken)
+    r = simulate_convoys(
+        [TrainParams()] * 3,
+        ControllerParams(formulation="discrete"),
+        dt_s=0.1,
+        duration_s=20.0,
+        n_convoys=2,
+        record=False,
+    )
+    with pytest.raises(AssertionError, match="non-finite"):
+        assert_safe(r)
+
+
+def test_the_check_fails_on_a_violated_margin():
+    """... and on a real RBD violation: the paper's formulation at dt = 0.2 s."""
+    r = simulate_convoys(
+        [TrainParams()] * 3,
+        ControllerParams(),
+        dt_s=0.2,
+        duration_s=200.0,
+        record=False,
+    )
+    with pytest.raises(AssertionError, match="min RBD margin"):
+        assert_safe(r)

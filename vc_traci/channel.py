@@ -147,8 +147,35 @@ class Received(NamedTuple):
     stale: np.ndarray  # the follower's own decision from the timestamps
 
 
+# A packet is plausible for a train only within these bounds; anything else (NaN, inf, SUMO's
+# invalid value -1073741824 of a vehicle in transit, a corrupted frame) is a lost packet.
+MAX_PLAUSIBLE_SPEED_MPS = 300.0
+MAX_PLAUSIBLE_ACCEL_MPS2 = 50.0
+MAX_PLAUSIBLE_POSITION_M = 1e9
+# In-flight packets are kept in a ring of at most this many send steps. Delays longer than
+# that many steps are thinned (only every m-th packet is queued, the others count as lost),
+# so memory never grows with tau / dt; the follower still knows every packet's exact age.
+MAX_RING_ROWS = 512
+
+
+def plausible(position_m, speed_mps, accel_mps2) -> np.ndarray:
+    """True where a packet (p, v, a) can be a train's state; NaN/inf/huge values are not."""
+    with np.errstate(invalid="ignore"):
+        return (
+            (np.abs(position_m) <= MAX_PLAUSIBLE_POSITION_M)
+            & (speed_mps >= 0.0)
+            & (speed_mps <= MAX_PLAUSIBLE_SPEED_MPS)
+            & (np.abs(accel_mps2) <= MAX_PLAUSIBLE_ACCEL_MPS2)
+        )
+
+
 class T2TChannel:
-    """Batched FIFO channels for ``n_links`` predecessor->follower links."""
+    """Batched FIFO channels for ``n_links`` predecessor->follower links.
+
+    Each step the predecessors send one packet per link; a packet due now is taken directly,
+    a late one waits in a ring of rows (one row per queued send step). An implausible packet
+    (see :func:`plausible`) is never delivered: to the follower it is a lost packet.
+    """
 
     def __init__(
         self,
@@ -157,24 +184,49 @@ class T2TChannel:
         delays: DelayEpisodes | None = None,
         stale_after_s: float | None = None,
     ):
-        if dt_s <= 0:
-            raise ConfigError("step_length_s", f"must be > 0, got {dt_s!r}")
+        if not (dt_s > 0 and math.isfinite(dt_s)):
+            raise ConfigError("step_length_s", f"must be a finite number > 0, got {dt_s!r}")
         self.dt_s = float(dt_s)
         self.delays = delays if delays is not None else DelayEpisodes()
         # A fresh packet is sent at this very step (age 0); anything older than half a step is
         # stale. Larger thresholds tolerate nominal latency.
         self.stale_after_s = 0.5 * dt_s if stale_after_s is None else float(stale_after_s)
-        # A packet can wait max_delay; the ring must hold every packet still in flight.
-        self.capacity = int(math.floor(self.delays.max_delay_s / dt_s + _TIME_EPS)) + 2
         self.n_links = 0
-        shape = (self.capacity, 0)
-        self._buf = np.zeros((4,) + shape)  # p, v, a, sent
-        self._deliver = np.full(shape, np.inf)
-        self._head = 0
-        self._in_flight_until = -np.inf  # latest delivery time of a packet not yet due
+        self._set_capacity()
+        self._buf = np.zeros((4, self.capacity, 0))  # p, v, a, sent of queued packets
+        self._deliver = np.full((self.capacity, 0), np.inf)
+        self._sends = 0  # send steps so far (thinning counter)
+        self._head = 0  # next ring row
+        self._in_flight_until = -np.inf  # latest delivery time of a queued packet
+        self._current = np.zeros((4, 0))  # this step's packets
+        self._current_due = np.zeros(0, dtype=bool)  # ... delivered at once
+        self._all_due = False
         self._held = np.full((4, 0), np.nan)
         self._held[3] = -np.inf
         self.resize(np.arange(0), n_links)
+
+    def _set_capacity(self) -> None:
+        max_delay = self.delays.max_delay_s
+        need = math.floor(max_delay / self.dt_s + _TIME_EPS) + 2 if math.isfinite(max_delay) else 0
+        self.capacity = int(min(max(need, 2), MAX_RING_ROWS))
+        # Queue every ``thin``-th send step, so that capacity * thin steps cover the delay.
+        self.thin = max(1, math.ceil(need / MAX_RING_ROWS)) if need > MAX_RING_ROWS else 1
+
+    def set_delays(self, delays) -> None:
+        """Replace the delay model (queued packets keep their delivery times)."""
+        old = self.capacity
+        self.delays = delays
+        self._set_capacity()
+        if self.capacity != old:
+            n = self.n_links
+            buf = np.zeros((4, self.capacity, n))
+            buf[3] = -np.inf
+            deliver = np.full((self.capacity, n), np.inf)
+            keep = min(old, self.capacity)
+            rows = [(self._head - 1 - i) % old for i in range(keep)][::-1]
+            buf[:, :keep] = self._buf[:, rows]
+            deliver[:keep] = self._deliver[rows]
+            self._buf, self._deliver, self._head = buf, deliver, keep % self.capacity
 
     def resize(self, keep: np.ndarray, n_new: int) -> None:
         """Keep the links ``keep`` (in that order) and append ``n_new`` empty ones."""
@@ -188,46 +240,67 @@ class T2TChannel:
         held = np.full((4, n_new), np.nan)
         held[3] = -np.inf
         self._held = np.concatenate([self._held[:, keep], held], axis=1)
+        current = np.full((4, n_new), np.nan)
+        current[3] = -np.inf
+        self._current = np.concatenate([self._current[:, keep], current], axis=1)
+        self._current_due = np.concatenate([self._current_due[keep], np.zeros(n_new, bool)])
+        self._all_due = False  # the new links have no packet of this step
         self.n_links = len(keep) + n_new
-        self._sent_at = None  # the newest row lacks the new links' packets
 
     def send(self, t_s: float, position_m, speed_mps, accel_mps2) -> None:
         """Every predecessor sends its state at time ``t_s`` on its link."""
-        row = self._head % self.capacity
-        self._head += 1
-        self._sent_at = t_s
-        self._buf[0, row] = position_m
-        self._buf[1, row] = speed_mps
-        self._buf[2, row] = accel_mps2
-        self._buf[3, row] = t_s
-        if not self.delays.may_delay(t_s):
-            self._deliver[row] = t_s
+        packet = self._current
+        packet[0] = position_m
+        packet[1] = speed_mps
+        packet[2] = accel_mps2
+        packet[3] = t_s
+        ok = plausible(packet[0], packet[1], packet[2])
+        if self.delays.may_delay(t_s):
+            deliver = self.delays.delivery_time(t_s, self.n_links)
+        else:
+            deliver = None
+        if ok.all() and deliver is None:
+            self._current_due = np.ones(self.n_links, dtype=bool)
+            self._all_due = True
             return
-        deliver = self.delays.delivery_time(t_s, self.n_links)
-        self._deliver[row] = deliver
-        late = deliver > t_s + _TIME_EPS
-        if late.any():
+        if deliver is None:
+            deliver = np.full(self.n_links, float(t_s))
+        deliver = np.where(ok, deliver, np.inf)  # an implausible packet is lost
+        due = deliver <= t_s + _TIME_EPS
+        self._current_due = due
+        self._all_due = bool(due.all())
+        late = ~due & np.isfinite(deliver)
+        self._sends += 1
+        if late.any() and self._sends % self.thin == 0:
+            row = self._head
+            self._head = (self._head + 1) % self.capacity
+            self._buf[:, row] = packet
+            self._deliver[row] = np.where(late, deliver, np.inf)
             self._in_flight_until = max(self._in_flight_until, float(deliver[late].max()))
 
     def receive(self, t_s: float) -> Received:
         """Deliver every packet due by ``t_s``; each follower keeps the freshest one."""
-        if self._sent_at == t_s and t_s + _TIME_EPS >= self._in_flight_until:
-            # Nothing in flight and every link just sent: that packet is the freshest.
-            packet = self._buf[:, (self._head - 1) % self.capacity]
-            self._held[:] = packet
-            p, v, a, sent = packet.copy()
-            return Received(p, v, a, sent, np.zeros(self.n_links, dtype=bool))
-        due = self._deliver <= t_s + _TIME_EPS
-        sent = np.where(due, self._buf[3], -np.inf)
-        row = np.argmax(sent, axis=0)
-        cols = np.arange(self.n_links)
-        best_sent = sent[row, cols]
-        newer = best_sent > self._held[3]
-        if newer.any():
-            self._held[:, newer] = self._buf[:, row[newer], cols[newer]]
-        return self._received(t_s)
-
-    def _received(self, t_s: float) -> Received:
         held = self._held
+        if self._all_due and t_s + _TIME_EPS >= self._in_flight_until:
+            # The common case: nothing in flight and every link's packet of this step arrived.
+            held[:] = self._current
+            p, v, a, sent = held.copy()
+            return Received(p, v, a, sent, np.zeros(self.n_links, dtype=bool))
+        if self._in_flight_until > -np.inf:
+            due = self._deliver <= t_s + _TIME_EPS
+            if due.any():
+                sent = np.where(due, self._buf[3], -np.inf)
+                row = np.argmax(sent, axis=0)
+                cols = np.arange(self.n_links)
+                best_sent = sent[row, cols]
+                newer = best_sent > held[3]
+                if newer.any():
+                    held[:, newer] = self._buf[:, row[newer], cols[newer]]
+                self._deliver[due] = np.inf  # delivered: never again
+                if not np.isfinite(self._deliver).any():
+                    self._in_flight_until = -np.inf  # nothing queued any more
+        now = self._current_due & (self._current[3] > held[3])
+        if now.any():
+            held[:, now] = self._current[:, now]
         stale = (t_s - held[3]) > self.stale_after_s
         return Received(held[0].copy(), held[1].copy(), held[2].copy(), held[3].copy(), stale)

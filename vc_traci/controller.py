@@ -199,6 +199,11 @@ class FollowerController:
         )
         if accel_cap_mps2 is not None:
             a_ref = np.minimum(a_ref, accel_cap_mps2)
+        if discrete:
+            # Nominal service brakes at most at SB: (11) passes the predecessor's acceleration
+            # straight through, and a predecessor's jerky braking would otherwise reach EB down
+            # the convoy. The barrier bounds below still brake up to EB when safety needs it.
+            a_ref = np.maximum(a_ref, -f.service_brake)
         force_ref = reference.reference_force(a_ref, r, f.mass_kg, force_min, force_max)
         if discrete:
             ub_rbd, ub_standstill = self._discrete_bounds(
@@ -210,9 +215,8 @@ class FollowerController:
             force = self._infeasible_force(
                 sol, force_ref, force_min, force_max, ub_rbd, ub_standstill, r
             )
-            return ControlOutput(
-                force, force_ref, sol.feasible, ub_rbd, ub_standstill, r, deviation
-            )
+            force, feasible = _finite_force(force, sol.feasible, force_min, f)
+            return ControlOutput(force, force_ref, feasible, ub_rbd, ub_standstill, r, deviation)
         ub_rbd, _, _ = barriers.rbd_barrier_bound(
             b1,
             speed_mps,
@@ -233,7 +237,8 @@ class FollowerController:
         force = self._infeasible_force(
             sol, force_ref, self.force_min_n, force_max, ub_rbd, ub_standstill, r
         )
-        return ControlOutput(force, force_ref, sol.feasible, ub_rbd, ub_standstill, r, deviation)
+        force, feasible = _finite_force(force, sol.feasible, self.force_min_n, f)
+        return ControlOutput(force, force_ref, feasible, ub_rbd, ub_standstill, r, deviation)
 
     def _infeasible_force(self, sol, force_ref, force_min, force_max, ub_rbd, ub_standstill, r):
         """The QP's force, with infeasible followers handled as ``infeasible_braking`` says
@@ -270,3 +275,15 @@ class FollowerController:
             to_force(v_rbd, speed_mps, r, f.mass_kg, dt_s),
             to_force(v_stand, speed_mps, r, f.mass_kg, dt_s),
         )
+
+
+def _finite_force(force_n, feasible, force_min_n, followers: train.TrainArrays):
+    """No NaN force is ever applied: where the computation gave none (a non-finite state or
+    bound), the follower brakes at ``force_min`` (-M B where that is not finite either) and
+    the step counts as infeasible."""
+    ok = np.isfinite(force_n)
+    if ok.all():
+        return force_n, feasible
+    full = -followers.mass_kg * followers.max_brake
+    brake = np.where(np.isfinite(force_min_n), force_min_n, full)
+    return np.where(ok, force_n, brake), feasible & ok

@@ -23,6 +23,8 @@ import numpy as np
 from .errors import ConfigError
 
 BACKENDS = ("exact", "osqp")
+# A failed OSQP solve's iterate is admissible within this fraction of a follower's M B.
+OSQP_ADMISSIBLE_TOLERANCE = 1e-6
 _log = logging.getLogger(__name__)
 
 
@@ -99,16 +101,24 @@ class OsqpQP:
 
     name = "osqp"
 
-    def __init__(self, capacity: int = 1, cost_weight: float = 1.0, eps: float = 1e-10):
+    def __init__(
+        self,
+        capacity: int = 1,
+        cost_weight: float = 1.0,
+        eps: float = 1e-10,
+        max_iter: int = 20000,
+    ):
         import osqp  # imported here: the exact backend must work without it
 
         self._osqp = osqp
         self._cost_weight = float(cost_weight)
         self._eps = eps
+        self._max_iter = int(max_iter)
         self._capacity = 0
         self._problem = None
         self.last_iterations = 0
         self.failed_solves = 0
+        self.failed_followers = 0  # follower-steps left without an admissible iterate
         self._build(max(int(capacity), 1))
 
     def _build(self, capacity: int) -> None:
@@ -133,7 +143,7 @@ class OsqpQP:
             eps_rel=self._eps,
             polishing=False,
             warm_starting=True,
-            max_iter=20000,
+            max_iter=self._max_iter,
         )
 
     def solve(self, force_ref_n, force_min_n, force_max_n, ub_rbd_n, ub_standstill_n, mass_kg):
@@ -155,13 +165,27 @@ class OsqpQP:
         self._problem.update(q=q, l=lo, u=u)
         result = self._problem.solve(raise_error=False)
         self.last_iterations = result.info.iter
+        x = np.asarray(result.x[:n], dtype=float) if result.x is not None else np.full(n, np.nan)
+        force = x * mass_kg
         if result.info.status_val != self._osqp.SolverStatus.OSQP_SOLVED:
-            # Never raise inside the control loop: a solver failure is treated like
-            # infeasibility (full braking for every follower of this step) and counted.
+            # Never raise inside the control loop. The problem is separable, so a solver failure
+            # (e.g. the iteration limit) only concerns the followers whose iterate is not
+            # admissible: they are treated as infeasible (full braking); the others keep their
+            # iterate, clipped into their own bounds (it then satisfies (3), (18) and (21)).
+            upper = np.minimum(np.minimum(force_max_n, ub_rbd_n), ub_standstill_n)
+            tol = OSQP_ADMISSIBLE_TOLERANCE * np.maximum(np.abs(force_min_n), 1.0)
+            ok = np.isfinite(force) & (force >= force_min_n - tol) & (force <= upper + tol)
             self.failed_solves += 1
-            _log.warning("OSQP status %r: full braking for this step", result.info.status)
-            return QPSolution(force_min_n.copy(), np.zeros(n, dtype=bool))
-        force = np.where(feasible, result.x[:n] * mass_kg, force_min_n)
+            self.failed_followers += int(np.count_nonzero(feasible & ~ok))
+            _log.warning(
+                "OSQP status %r: %d of %d followers brake fully this step",
+                result.info.status,
+                int(np.count_nonzero(feasible & ~ok)),
+                n,
+            )
+            feasible = feasible & ok
+            force = np.minimum(np.maximum(force, force_min_n), upper)
+        force = np.where(feasible, force, force_min_n)
         return QPSolution(force, feasible)
 
 

@@ -15,7 +15,6 @@ import sys
 from dataclasses import replace
 from pathlib import Path
 
-import numpy as np
 import pandas as pd
 
 from . import atomic
@@ -50,7 +49,7 @@ def paper_row(case: str, dt: float, formulation: str) -> dict:
         delays=DelayEpisodes(PAPER_CASES[case]),
         record=False,
     )
-    followers = np.isfinite(r.min_margin_m)
+    followers = r.is_follower
     return {
         "scenario": f"paper_{case}",
         "dt": dt,
@@ -124,7 +123,7 @@ def fault_rows(dt: float = 0.1, formulation: str = "discrete") -> list[dict]:
             delays=make(2),
             record=False,
         )
-        followers = np.isfinite(r.min_margin_m)
+        followers = r.is_follower
         rows.append(
             {
                 "fault": name,

@@ -23,6 +23,7 @@ from . import spacing, train
 from .channel import T2TChannel
 from .controller import ControllerParams, FollowerController
 from .errors import ConfigError
+from .follower_step import FollowerStep, RideRecord
 
 TRAJECTORY_COLUMNS = [
     "time",
@@ -81,6 +82,9 @@ class SimulationResult:
     infeasible_steps: np.ndarray  # per train (0 for leaders)
     min_margin_m: np.ndarray  # per train: min over steps of true gap - safe gap (inf: leader)
     collisions: np.ndarray  # per train: times its true gap went from >= 0 to < 0
+    is_follower: np.ndarray  # per train
+    all_finite: bool  # every state of every train stayed finite (checked with record=False too)
+    ride: RideRecord  # followers' strongest deceleration, steps beyond SB, largest jerk
 
     @property
     def mean_step_us(self) -> float:
@@ -109,10 +113,15 @@ def simulate_convoys(
     leader_start_s=None,
     delays=None,
     record: bool = True,
+    start_time_s: float = 0.0,
+    speed_limit_mps: float | None = None,
 ) -> SimulationResult:
     """Simulate ``n_convoys`` convoys of ``formation`` (index 0 the leader), starting at rest
     with every gap equal to d0. Link j (for delays) is the j-th follower overall: convoy c,
-    position i >= 1 -> link c * (len(formation) - 1) + i - 1.
+    position i >= 1 -> link c * (len(formation) - 1) + i - 1. Step k is at time
+    ``start_time_s`` + k dt (delay episodes are in that clock; the leader profile starts at
+    ``start_time_s``). ``speed_limit_mps`` caps the followers' speed as a constant line
+    limit does in SUMO (:meth:`vc_traci.controller.FollowerController.step`).
     """
     if len(formation) < 2:
         raise ConfigError("trains", "a convoy needs at least 2 trains (a leader and a follower)")
@@ -134,7 +143,7 @@ def simulate_convoys(
     ctrl = FollowerController(
         controller, fol, trains.length_m[preds], trains.emergency_brake[preds]
     )
-    channel = T2TChannel(len(followers), dt_s, delays)
+    follower_step = FollowerStep(ctrl, T2TChannel(len(followers), dt_s, delays))
 
     # Rest, gaps d0: the last train's front at 0.
     p = np.zeros(n)
@@ -152,39 +161,35 @@ def simulate_convoys(
             cols[name] = np.full((steps + 1, n), np.nan)
         cols["delayed"] = np.zeros((steps + 1, n), dtype=bool)
         cols["feasible"] = np.ones((steps + 1, n), dtype=bool)
-        cols["time"] = np.arange(steps + 1) * dt_s
+        cols["time"] = start_time_s + np.arange(steps + 1) * dt_s
     infeasible = np.zeros(n, dtype=int)
     min_margin = np.full(n, np.inf)
     collisions = np.zeros(n, dtype=int)
+    finite = True
     was_overlapping = np.zeros(len(followers), dtype=bool)
     force = np.zeros(n)
     accel_cmd = np.zeros(n)
     clock = 0.0
+    limit = None if speed_limit_mps is None else np.full(len(followers), float(speed_limit_mps))
     for k in range(steps + 1):
-        t = k * dt_s
-        channel.send(t, p[preds], v[preds], a_meas[preds])
-        rx = channel.receive(t)
+        t = start_time_s + k * dt_s
         tic = time.perf_counter()
-        out = ctrl.step(
-            p[followers],
-            v[followers],
-            rx.position_m,
-            rx.speed_mps,
-            rx.accel_mps2,
-            rx.stale,
-            dt_s=dt_s,
-            age_s=t - rx.sent_s,
+        res = follower_step.step(
+            t, p[followers], v[followers], p[preds], v[preds], a_meas[preds], limit
         )
         clock += time.perf_counter() - tic
+        out, rx = res.out, res.rx
         infeasible[followers] += ~out.feasible
 
-        accel_cmd[leaders] = leader.acceleration(t - start, v[leaders], dt_s)
-        accel_cmd[followers] = train.acceleration(out.force_n, v[followers], fol)
+        accel_cmd[leaders] = leader.acceleration(t - start_time_s - start, v[leaders], dt_s)
         force[followers] = out.force_n
         force[leaders] = trains.mass_kg[leaders] * accel_cmd[leaders] + train.resistance(
             v[leaders], trains.take(leaders)
         )
-        p_new, v_new, a_real = train.euler_step(p, v, accel_cmd, dt_s)
+        v_new = np.empty(n)
+        v_new[leaders] = np.maximum(v[leaders] + accel_cmd[leaders] * dt_s, 0.0)  # (1), Euler
+        v_new[followers] = res.speed_next_mps
+        p_new, a_real = p + v_new * dt_s, (v_new - v) / dt_s
 
         true_gap = spacing.gap(p[preds], p[followers], trains.length_m[preds])
         margin = true_gap - spacing.safe_gap(
@@ -194,7 +199,9 @@ def simulate_convoys(
             trains.emergency_brake[preds],
             controller.d0_m,
         )
-        np.minimum.at(min_margin, followers, margin)
+        # NaN propagates into the minimum, so a follower whose state is lost fails any check.
+        min_margin[followers] = np.minimum(min_margin[followers], margin)
+        finite = finite and bool(np.isfinite(p_new).all() and np.isfinite(v_new).all())
         overlapping = true_gap < 0.0
         collisions[followers] += overlapping & ~was_overlapping
         was_overlapping = overlapping
@@ -218,7 +225,17 @@ def simulate_convoys(
         str(i) if n_convoys == 1 else f"{c}.{i}" for c in range(n_convoys) for i in range(n_form)
     ]
     return SimulationResult(
-        cols, labels, clock, steps + 1, len(followers), infeasible, min_margin, collisions
+        cols,
+        labels,
+        clock,
+        steps + 1,
+        len(followers),
+        infeasible,
+        min_margin,
+        collisions,
+        position_in_convoy > 0,
+        finite,
+        follower_step.ride,
     )
 
 

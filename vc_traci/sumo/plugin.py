@@ -33,27 +33,65 @@ from ..channel import DelayEpisode, DelayEpisodes, T2TChannel
 from ..config import Scenario
 from ..controller import ControlOutput, FollowerController
 from ..errors import ConfigError
+from ..follower_step import FollowerStep
 from ..speed_limits import SpeedProfile
 from ..stopping import StationStops
 from .routes import RouteGeometry, padded
 
 _log = logging.getLogger(__name__)
+INVALID = -1073741824.0  # SUMO's INVALID_DOUBLE_VALUE (libsumo.INVALID_DOUBLE_VALUE)
 
 SPEED_MODE_COMMANDED = (
     0  # bits 0-4 off: no safe speed, accel/decel limits, right of way, red lights
 )
 VIRTUAL_STOP_MARGIN_M = 1.0  # virtual stopped predecessor: rear d0 + this beyond route end
 SPEED_CURVE_FRACTION = 0.9  # braking curves to lower limits at 0.9 SB: slack for the step
+# SUMO options that would let SUMO teleport a waiting train (a positive value enables them).
+TELEPORT_OPTIONS = (
+    "time-to-teleport",
+    "time-to-teleport.highways",
+    "time-to-teleport.bidi",
+    "time-to-teleport.railsignal-deadlock",
+)
+
+
+def _check_no_teleports(api) -> None:
+    """Followers under control must never be teleported: SUMO teleports a train that waits
+    longer than time-to-teleport (300 s by default), e.g. one standing behind a predecessor
+    with a long dwell, and would put it ahead of its predecessor."""
+    for option in TELEPORT_OPTIONS:
+        try:
+            value = float(api.simulation.getOption(option))
+        except (ValueError, api.TraCIException):
+            continue
+        if value > 0:
+            raise ConfigError(
+                option,
+                f"is {value:g} s: SUMO would teleport a VC follower that waits that long behind "
+                f"its predecessor; start SUMO with --{option} -1 (vc_traci run does)",
+                "SUMO options",
+            )
 
 
 class VirtualCouplingListener(StepListener):
     """A TraCI step listener running every VC follower of ``scenario`` in one batch.
 
     With ``control=False`` it only tracks vehicles (the ``--no-vc`` baseline uses the same
-    reads, so timings compare like with like).
+    reads, so timings compare like with like). ``delay_model`` replaces the scenario's delay
+    episodes by any model of :mod:`vc_traci.channel` (links are followers in handover order).
+    With ``control=True`` SUMO must run without teleports (``--time-to-teleport -1``).
     """
 
-    def __init__(self, api, scenario: Scenario, control: bool = True):
+    @property
+    def infeasible_steps(self) -> int:
+        return self.follower_step.infeasible_steps
+
+    @property
+    def ride(self):
+        """Followers' ride record: max deceleration, steps beyond SB, max jerk."""
+        return self.follower_step.ride
+
+    def __init__(self, api, scenario: Scenario, control: bool = True, delay_model=None):
         super().__init__()
         self.api = api
         self.scenario = scenario
@@ -68,7 +106,11 @@ class VirtualCouplingListener(StepListener):
             self._c.VAR_ROAD_ID,
             self._c.VAR_LANEPOSITION,
         ]
+        if control:
+            _check_no_teleports(api)
         self.predecessor_of = scenario.predecessor
+        # A predecessor that has left the network: its last state (position, speed, time).
+        self.gone: dict[str, tuple[float, float, float]] = {}
         # Tracked vehicles (all on the network) and their static data.
         self.ids: list[str] = []
         self.base_m: dict[str, float] = {}  # depart lane position
@@ -83,15 +125,19 @@ class VirtualCouplingListener(StepListener):
         self.stops: StationStops | None = None
         self._stop_state: dict[str, tuple[int, float]] = {}
         episodes = [DelayEpisode(0, d.start_s, d.tau_s, d.end_s) for d in scenario.delays]
-        self.channel = T2TChannel(0, self.dt_s, DelayEpisodes(episodes))
-        self.controller = FollowerController(
-            scenario.controller, train.TrainArrays.stack([]), [], []
+        self._delay_model = delay_model
+        channel = T2TChannel(
+            0, self.dt_s, delay_model if delay_model is not None else DelayEpisodes(episodes)
         )
+        controller = FollowerController(scenario.controller, train.TrainArrays.stack([]), [], [])
+        self.follower_step = FollowerStep(controller, channel)
+        self.channel, self.controller = channel, controller
         self.membership_version = 0
         self.last_output: ControlOutput | None = None
         self.last_rx = None
-        self.infeasible_steps = 0
+        self.last_command_mps = np.zeros(0)
         self.time_s = 0.0
+        self.position = self.speed = self.accel = np.zeros(0)
         self._rebuild_arrays()
 
     # --- membership -----------------------------------------------------------------------
@@ -135,16 +181,19 @@ class VirtualCouplingListener(StepListener):
         new_followers = [v for v in self.ids if v in self.handed_over]
         keep = [f for f in new_followers if f in old]
         added = [f for f in new_followers if f not in old]
-        self.channel.resize(np.array([old[f] for f in keep], dtype=int), len(added))
+        self.follower_step.resize(np.array([old[f] for f in keep], dtype=int), len(added))
         self.followers = keep + added
         link_of = {f: j for j, f in enumerate(self.followers)}
-        self.channel.delays = DelayEpisodes(
-            [
-                DelayEpisode(link_of[d.follower], d.start_s, d.tau_s, d.end_s)
-                for d in self.scenario.delays
-                if d.follower in link_of
-            ]
-        )
+        if self._delay_model is None:
+            self.channel.set_delays(
+                DelayEpisodes(
+                    [
+                        DelayEpisode(link_of[d.follower], d.start_s, d.tau_s, d.end_s)
+                        for d in self.scenario.delays
+                        if d.follower in link_of
+                    ]
+                )
+            )
         self.follower_max_speed = np.array([self.max_speed[f] for f in self.followers], float)
         self.f_rows = np.array([self.row_of[f] for f in self.followers], dtype=int)
         self.p_rows = np.array(
@@ -154,20 +203,26 @@ class VirtualCouplingListener(StepListener):
         self.speed_profile = SpeedProfile(
             *padded([self.route_info[f]["limits"] for f in self.followers], (np.inf, 0.0))
         )
-        # Virtual stopped predecessor beyond the route end, for followers whose one has left.
+        # A predecessor that has left the network keeps running, as far as its follower knows,
+        # at the speed it left with (at least standing beyond the end of the follower's route):
+        # the follower runs out behind it without braking for a phantom stop.
+        pred_train = [self._train_of_id(self.predecessor_of[f]) for f in self.followers]
         self.virtual_front = np.array(
             [
                 self.route_info[f]["end"]
                 + self.scenario.controller.d0_m
                 + VIRTUAL_STOP_MARGIN_M
-                + self.train_of[self.predecessor_of[f]].length_m
-                for f in self.followers
+                + t.length_m
+                for f, t in zip(self.followers, pred_train, strict=True)
             ],
             dtype=float,
         )
+        gone = [self.gone.get(self.predecessor_of[f], (np.nan,) * 3) for f in self.followers]
+        self.gone_state = np.array(gone, dtype=float).reshape(len(self.followers), 3).T
+        self.has_left = np.isfinite(self.gone_state[0])
         # Heterogeneous convoys: every follower and predecessor has its own vType's physics.
         self.follower_params = train.TrainArrays.stack([self.train_of[f] for f in self.followers])
-        preds = [self.train_of[self.predecessor_of[f]] for f in self.followers]
+        preds = pred_train
         self.pred_length_m = np.array([t.length_m for t in preds], dtype=float)
         self.pred_emergency_brake = np.array([t.emergency_brake for t in preds], dtype=float)
         self.controller.set_followers(
@@ -176,6 +231,12 @@ class VirtualCouplingListener(StepListener):
         if self.control and self.scenario.station_policy == "sequential":
             self._rebuild_stops()
         self.membership_version += 1
+
+    def _train_of_id(self, vid: str) -> train.TrainParams:
+        """Physics of a vehicle, also before it departed (from the route files' vType)."""
+        if vid in self.train_of:
+            return self.train_of[vid]
+        return self.scenario.train_for(self.scenario.vehicles[vid].vtype)
 
     def _rebuild_stops(self) -> None:
         if self.stops is not None:
@@ -199,6 +260,12 @@ class VirtualCouplingListener(StepListener):
         if not arrived and not departed:
             return
         if arrived:
+            preds = set(self.predecessor_of.values())
+            for vid in arrived & preds:
+                row = self.row_of.get(vid)
+                if row is not None and row < len(self.position):
+                    state = (self.position[row], self.speed[row], self.time_s - self.dt_s)
+                    self.gone[vid] = tuple(float(x) for x in state)
             self.ids = [v for v in self.ids if v not in arrived]
             self.handed_over -= arrived
         for vid in departed:
@@ -213,22 +280,38 @@ class VirtualCouplingListener(StepListener):
         rows = [res[v] for v in self.ids]
         n = len(rows)
         self.results = rows
-        self.speed = np.fromiter((r[c.VAR_SPEED] for r in rows), float, n)
-        self.position = self.base + np.fromiter((r[c.VAR_DISTANCE] for r in rows), float, n)
-        self.accel = np.fromiter((r[c.VAR_ACCELERATION] for r in rows), float, n)
+        speed = np.fromiter((r[c.VAR_SPEED] for r in rows), float, n)
+        distance = np.fromiter((r[c.VAR_DISTANCE] for r in rows), float, n)
+        accel = np.fromiter((r[c.VAR_ACCELERATION] for r in rows), float, n)
+        # A vehicle in transit (teleporting) reports SUMO's invalid value for all of these:
+        # it becomes NaN here, so it never reaches the math or an output as a number.
+        invalid = (speed == INVALID) | (distance == INVALID) | (accel == INVALID)
+        if invalid.any():
+            speed[invalid] = distance[invalid] = accel[invalid] = np.nan
+        self.in_transit = invalid
+        self.speed, self.position, self.accel = speed, self.base + distance, accel
 
     def predecessor_state(self):
-        """(position, speed, accel) of each follower's predecessor; virtual stop if gone."""
+        """(position, speed, accel) each follower's predecessor sends. One that has left the
+        network is a virtual train running on at its last speed (see ``_rebuild_arrays``); one
+        that has not departed yet, or is in transit, sends nothing (NaN: a lost packet)."""
         real = self.p_rows >= 0
         if self._all_real:
             r = self.p_rows
             return self.position[r], self.speed[r], self.accel[r], real
         rows = np.where(real, self.p_rows, 0)
-        if len(self.ids) == 0:
-            return self.virtual_front, np.zeros(0), np.zeros(0), real
-        pos = np.where(real, self.position[rows], self.virtual_front)
-        v = np.where(real, self.speed[rows], 0.0)
-        a = np.where(real, self.accel[rows], 0.0)
+        nan = np.full(len(rows), np.nan)
+        if len(self.ids):
+            pos = np.where(real, self.position[rows], nan)
+            v = np.where(real, self.speed[rows], nan)
+            a = np.where(real, self.accel[rows], nan)
+        else:
+            pos, v, a = nan, nan.copy(), nan.copy()
+        left = self.has_left & ~real
+        if left.any():
+            p0, v0, t0 = self.gone_state[:, left]
+            pos[left] = np.maximum(p0 + v0 * (self.time_s - t0), self.virtual_front[left])
+            v[left], a[left] = v0, 0.0
         return pos, v, a, real
 
     def step(self, t=0) -> bool:
@@ -239,8 +322,6 @@ class VirtualCouplingListener(StepListener):
             self.last_output = None
             return True
         p_pos, p_v, p_a, _ = self.predecessor_state()
-        self.channel.send(self.time_s, p_pos, p_v, p_a)
-        rx = self.channel.receive(self.time_s)
         f_pos, f_v = self.position[self.f_rows], self.speed[self.f_rows]
         # Speed limits: the track's, with the braking curve to every lower limit ahead (at
         # SPEED_CURVE_FRACTION of SB, from where the train is after this step), and the vType's.
@@ -248,27 +329,25 @@ class VirtualCouplingListener(StepListener):
             f_pos, SPEED_CURVE_FRACTION * self.follower_params.service_brake, f_v * self.dt_s
         )
         limit = np.minimum(track, self.follower_max_speed)
-        out = self.controller.step(
+        res = self.follower_step.step(
+            self.time_s,
             f_pos,
             f_v,
-            rx.position_m,
-            rx.speed_mps,
-            rx.accel_mps2,
-            rx.stale,
+            p_pos,
+            p_v,
+            p_a,
             speed_limit_mps=limit,
-            dt_s=self.dt_s,
             accel_cap_mps2=None
             if self.stops is None
             else self.stops.update(self.time_s, f_pos, f_v),
         )
-        accel = (out.force_n - out.resistance_n) / self.follower_params.mass_kg  # (1)
-        v_new = np.maximum(f_v + accel * self.dt_s, 0.0)
+        v_new = res.speed_next_mps
         set_speed = self.api.vehicle.setSpeed
-        for vid, speed in zip(self.followers, v_new.tolist(), strict=False):
-            set_speed(vid, speed)
+        for vid, speed in zip(self.followers, v_new.tolist(), strict=True):
+            if speed == speed:  # not NaN: a follower without a valid state keeps its command
+                set_speed(vid, speed)
         self.last_command_mps = v_new
-        self.infeasible_steps += int(np.count_nonzero(~out.feasible))
-        self.last_output, self.last_rx = out, rx
+        self.last_output, self.last_rx = res.out, res.rx
         return True
 
     # --- measurements ---------------------------------------------------------------------
@@ -292,7 +371,12 @@ class VirtualCouplingListener(StepListener):
 
     def true_spacing(self):
         """(follower indices with a real predecessor, true gap (4), safe gap (5)) [m]."""
-        real = np.flatnonzero(self.p_rows >= 0)
+        real = self.p_rows >= 0
+        if real.any():
+            state_ok = np.isfinite(self.position) & np.isfinite(self.speed)
+            rows = np.where(real, self.p_rows, 0)
+            real &= state_ok[rows] & state_ok[self.f_rows]
+        real = np.flatnonzero(real)
         f, p = self.f_rows[real], self.p_rows[real]
         gap = spacing.gap(self.position[p], self.position[f], self.pred_length_m[real])
         safe = spacing.safe_gap(

@@ -86,9 +86,11 @@ class RunRecorder:
         t = vc.time_s
         if vc.control and vc.followers:
             margins = vc.rbd_margins()
-            if margins.size:
-                self.min_margin = min(self.min_margin, float(margins.min()))
-            self.max_overspeed = max(self.max_overspeed, float(vc.overspeed_mps().max()))
+            if margins.size and not np.isnan(margins).all():
+                self.min_margin = min(self.min_margin, float(np.nanmin(margins)))
+            overspeed = vc.overspeed_mps()
+            if overspeed.size and not np.isnan(overspeed).all():
+                self.max_overspeed = max(self.max_overspeed, float(np.nanmax(overspeed)))
         n = len(self._ids)
         if n:
             self._stations(t, n)

@@ -39,10 +39,32 @@ def sumo_args(scenario: Scenario, sumo_dir: Path, extra: list[str] | None = None
         "true",
         "--duration-log.disable",
         "true",
+        "--message-log",
+        str(sumo_dir / "sumo.log"),
+        "--error-log",
+        str(sumo_dir / "sumo.log"),
     ]
     if scenario.end_s is not None:
         args += ["--end", repr(scenario.end_s)]
-    return args + list(extra or [])
+    extra = list(extra or [])
+    if "--time-to-teleport" not in extra:
+        # VC followers must never be teleported (a follower waiting behind a long dwell would
+        # be put ahead of its predecessor); the listener refuses to run otherwise.
+        args += ["--time-to-teleport", "-1"]
+    return args + extra
+
+
+def count_warnings(path: Path) -> tuple[int, int]:
+    """(warnings, of which "performs emergency braking") in SUMO's log."""
+    if not path.is_file():
+        return 0, 0
+    warnings = emergency = 0
+    with open(path, encoding="utf-8", errors="replace") as fh:
+        for line in fh:
+            if line.startswith("Warning:"):
+                warnings += 1
+                emergency += "performs emergency braking" in line
+    return warnings, emergency
 
 
 def count_collisions(path: Path) -> int:
@@ -114,6 +136,7 @@ def run_scenario(
             pass
     wall_s = time.perf_counter() - wall0
 
+    warnings, emergency_warnings = count_warnings(sumo_dir / "sumo.log")
     convoy_of = scenario.convoy_of
     stops = metrics.station_table(recorder.stop_events(), convoy_of)
     passes = recorder.pass_events()
@@ -136,6 +159,11 @@ def run_scenario(
         if vc and recorder.max_overspeed > -float("inf")
         else None,
         "infeasible_steps": listener.infeasible_steps,
+        "max_follower_decel_mps2": listener.ride.max_decel_mps2 if vc else None,
+        "follower_eb_steps": listener.ride.eb_steps if vc else None,
+        "max_follower_jerk_mps3": listener.ride.max_jerk_mps3 if vc else None,
+        "sumo_warnings": warnings,
+        "sumo_emergency_braking_warnings": emergency_warnings,
         "wall_s": wall_s,
         "sim_s": sim_s,
         "realtime_factor": sim_s / wall_s if wall_s > 0 else None,
@@ -178,7 +206,10 @@ def format_summary(summary: dict) -> str:
     lines.append(
         f"mode {summary['mode']}: followers {summary['followers']}, min RBD margin "
         f"{'-' if m is None else f'{m:.3f} m'}, collisions {summary['collisions']}, infeasible "
-        f"steps {summary['infeasible_steps']}, {summary['sim_s']:.0f} sim s in "
+        f"steps {summary['infeasible_steps']}, follower steps braking beyond SB "
+        f"{summary['follower_eb_steps'] if summary['follower_eb_steps'] is not None else '-'}, "
+        f"SUMO emergency-braking warnings {summary['sumo_emergency_braking_warnings']}, "
+        f"{summary['sim_s']:.0f} sim s in "
         f"{summary['wall_s']:.1f} s wall ({summary['realtime_factor']:.0f}x real time)"
     )
     return "\n".join(lines)

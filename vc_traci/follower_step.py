@@ -1,0 +1,114 @@
+"""One step of every VC follower: T2T link, control, integration (Algorithm, lines 4-7 and 10).
+
+The standalone simulator and the SUMO plugin both call :meth:`FollowerStep.step`, so the two
+paths cannot drift: given the same follower states and predecessor packets they command the
+same speeds, bit for bit. Pure numpy, no SUMO.
+
+Per step k (time t):
+1. every predecessor sends Psi_{i-1}(t) = [p, v, a] on its link (an implausible packet, e.g. a
+   NaN or SUMO's invalid value of a vehicle in transit, is lost);
+2. each follower receives through its T2T FIFO (9) and knows the age t - s of what it holds;
+3. :class:`FollowerController` computes u (reference (11)-(13), barriers, QP (22));
+4. the semi-implicit Euler step of (1): v' = max(v + (u - r(v)) dt / M, 0).
+
+It also keeps the ride-quality record of the followers: strongest deceleration, follower-steps
+braking beyond service braking SB, and the largest jerk.
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numpy as np
+
+from . import train
+from .channel import Received, T2TChannel
+from .controller import ControlOutput, FollowerController
+
+# Braking beyond SB by less than this is rounding (u = r - M SB gives -SB +- 1e-13 m/s^2).
+SB_TOLERANCE_MPS2 = 1e-6
+
+
+class StepResult(NamedTuple):
+    rx: Received  # what each follower holds from its predecessor
+    out: ControlOutput  # forces and what led to them
+    accel_mps2: np.ndarray  # realised acceleration of the step (v' - v) / dt [m/s^2]
+    speed_next_mps: np.ndarray  # v' to command [m/s] (NaN where the follower's state is invalid)
+
+
+class RideRecord:
+    """Ride quality over a run, for followers whose order may change (membership)."""
+
+    def __init__(self) -> None:
+        self.max_decel_mps2 = 0.0
+        self.eb_steps = 0  # follower-steps braking beyond the follower's SB
+        self.max_jerk_mps3 = 0.0
+        self._prev_accel = np.zeros(0)
+
+    def resize(self, keep: np.ndarray, n_new: int) -> None:
+        self._prev_accel = np.concatenate([self._prev_accel[keep], np.full(n_new, np.nan)])
+
+    def update(self, accel_mps2: np.ndarray, service_brake: np.ndarray, dt_s: float) -> None:
+        valid = np.isfinite(accel_mps2)
+        if not valid.all():
+            accel_mps2 = np.where(valid, accel_mps2, np.nan)
+        if len(accel_mps2):
+            decel = -np.nanmin(accel_mps2) if valid.any() else 0.0
+            self.max_decel_mps2 = max(self.max_decel_mps2, float(decel))
+            self.eb_steps += int(np.count_nonzero(accel_mps2 < -service_brake - SB_TOLERANCE_MPS2))
+            jerk = np.abs(accel_mps2 - self._prev_accel) / dt_s
+            if np.isfinite(jerk).any():
+                self.max_jerk_mps3 = max(self.max_jerk_mps3, float(np.nanmax(jerk)))
+        self._prev_accel = accel_mps2
+
+
+class FollowerStep:
+    """Channel + controller + Euler integration for a batch of followers (links in order)."""
+
+    def __init__(self, controller: FollowerController, channel: T2TChannel):
+        self.controller = controller
+        self.channel = channel
+        self.dt_s = channel.dt_s
+        self.ride = RideRecord()
+        self.ride.resize(np.arange(0), channel.n_links)
+        self.infeasible_steps = 0
+
+    def resize(self, keep: np.ndarray, n_new: int) -> None:
+        """Keep the followers ``keep`` (in that order) and append ``n_new`` new ones."""
+        keep = np.asarray(keep, dtype=int)
+        self.channel.resize(keep, n_new)
+        self.ride.resize(keep, n_new)
+
+    def step(
+        self,
+        t_s: float,
+        position_m,
+        speed_mps,
+        pred_position_m,
+        pred_speed_mps,
+        pred_accel_mps2,
+        speed_limit_mps=None,
+        accel_cap_mps2=None,
+    ) -> StepResult:
+        """Send the predecessors' packets, receive, control and integrate one step."""
+        dt = self.dt_s
+        self.channel.send(t_s, pred_position_m, pred_speed_mps, pred_accel_mps2)
+        rx = self.channel.receive(t_s)
+        out = self.controller.step(
+            position_m,
+            speed_mps,
+            rx.position_m,
+            rx.speed_mps,
+            rx.accel_mps2,
+            rx.stale,
+            speed_limit_mps=speed_limit_mps,
+            dt_s=dt,
+            accel_cap_mps2=accel_cap_mps2,
+            age_s=t_s - rx.sent_s,
+        )
+        accel_cmd = train.acceleration(out.force_n, speed_mps, self.controller.followers)
+        v_next = np.maximum(speed_mps + accel_cmd * dt, 0.0)  # (1), SUMO's Euler update
+        accel = (v_next - speed_mps) / dt
+        self.ride.update(accel, self.controller.followers.service_brake, dt)
+        self.infeasible_steps += int(np.count_nonzero(~out.feasible))
+        return StepResult(rx, out, accel, v_next)
