@@ -83,3 +83,45 @@ def _finite(x) -> float | None:
     """JSON has no NaN: missing values become null."""
     x = float(x)
     return x if np.isfinite(x) else None
+
+
+def rbd_margins(
+    trajectory: pd.DataFrame,
+    predecessor_of: dict[str, str],
+    service_brake_of: dict[str, float],
+    emergency_brake_of: dict[str, float],
+    length_of: dict[str, float],
+    d0_m: float,
+) -> pd.DataFrame:
+    """True RBD margin d - d* (4)-(6) of every follower at every sampled time, recomputed from
+    the trajectory's own positions and speeds (an independent check of a run's recorder).
+
+    ``trajectory``: ``time, train, position, speed`` with positions along a common route [m].
+    Returns ``time, train, predecessor, gap_m, safe_gap_m, margin_m`` for the rows where both
+    the follower and its predecessor were sampled with finite states.
+    """
+    t = trajectory[["time", "train", "position", "speed"]]
+    fol = t[t["train"].isin(predecessor_of.keys())].copy()
+    fol["predecessor"] = fol["train"].map(predecessor_of)
+    pred = t.rename(columns={"train": "predecessor", "position": "p_pos", "speed": "p_speed"})
+    # Times are multiples of the step on both sides; round to join them exactly.
+    fol["tkey"] = np.round(fol["time"].to_numpy() * 1e6).astype(np.int64)
+    pred = pred.assign(tkey=np.round(pred["time"].to_numpy() * 1e6).astype(np.int64))
+    m = fol.merge(pred.drop(columns="time"), on=["tkey", "predecessor"], how="inner")
+    m = m[np.isfinite(m[["position", "speed", "p_pos", "p_speed"]].to_numpy()).all(axis=1)]
+    sb = m["train"].map(service_brake_of).to_numpy(float)
+    eb = m["predecessor"].map(emergency_brake_of).to_numpy(float)
+    length = m["predecessor"].map(length_of).to_numpy(float)
+    gap = m["p_pos"].to_numpy() - m["position"].to_numpy() - length  # (4)
+    theta = m["speed"].to_numpy() ** 2 / (2 * sb) - m["p_speed"].to_numpy() ** 2 / (2 * eb)  # (6)
+    safe = np.maximum(theta, 0.0) + d0_m  # (5)
+    return pd.DataFrame(
+        {
+            "time": m["time"].to_numpy(),
+            "train": m["train"].to_numpy(),
+            "predecessor": m["predecessor"].to_numpy(),
+            "gap_m": gap,
+            "safe_gap_m": safe,
+            "margin_m": gap - safe,
+        }
+    )

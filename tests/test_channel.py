@@ -76,3 +76,47 @@ def test_episode_validation(kwargs, field):
     with pytest.raises(ConfigError) as err:
         DelayEpisode(**base)
     assert err.value.field == field
+
+
+def test_implausible_packets_are_lost_and_the_last_good_one_is_held():
+    """NaN, inf, SUMO's invalid value (-1073741824) and huge values are lost packets: the
+    follower keeps its last good packet and sees its age grow (stale)."""
+    ch = T2TChannel(4, DT)
+    ch.send(0.0, np.full(4, 5.0), np.full(4, 10.0), np.zeros(4))
+    ch.receive(0.0)
+    bad_p = np.array([np.nan, 6.0, -1073741824.0, 6.0])
+    bad_v = np.array([11.0, np.inf, -1073741824.0, 1e6])
+    ch.send(DT, bad_p, bad_v, np.zeros(4))
+    rx = ch.receive(DT)
+    np.testing.assert_array_equal(rx.position_m, np.full(4, 5.0))
+    np.testing.assert_array_equal(rx.sent_s, np.zeros(4))
+    assert rx.stale.all()
+    ch.send(2 * DT, np.full(4, 7.0), np.array([12.0, 12.0, 12.0, np.nan]), np.zeros(4))
+    rx = ch.receive(2 * DT)
+    np.testing.assert_array_equal(rx.position_m, [7.0, 7.0, 7.0, 5.0])
+    np.testing.assert_array_equal(rx.stale, [False, False, False, True])
+
+
+def test_delay_buffer_does_not_grow_with_tau():
+    """tau = 1e7 s at dt = 0.02 would need 5e8 ring rows; the ring stays bounded and the
+    (thinned) packets still arrive tau late, with their exact age."""
+    from vc_traci.channel import MAX_RING_ROWS
+
+    ch = T2TChannel(2, DT, DelayEpisodes([DelayEpisode(0, 0.0, 1e7, 2e7)]))
+    assert ch.capacity <= MAX_RING_ROWS
+    assert ch._buf.nbytes <= 4 * MAX_RING_ROWS * 2 * 8
+    # A moderate long delay (20 s = 1000 steps > ring): packets arrive thinned but on time.
+    ch = T2TChannel(1, DT, DelayEpisodes([DelayEpisode(0, 1.0, 20.0, 60.0)]))
+    assert ch.capacity <= MAX_RING_ROWS and ch.thin == 2
+    ages = []
+    for k in range(int(round(40.0 / DT)) + 1):
+        t = k * DT
+        ch.send(t, np.array([t]), np.array([1.0]), np.zeros(1))
+        rx = ch.receive(t)
+        ages.append(t - rx.sent_s[0])
+    ages = np.array(ages)
+    times = np.arange(len(ages)) * DT
+    during = (times > 21.0 + 1e-9) & (times < 40.0)
+    # Psi(t - tau) up to the thinning: age in [tau, tau + thin * dt].
+    assert (ages[during] >= 20.0 - 1e-9).all() and (ages[during] <= 20.0 + 2 * DT + 1e-9).all()
+    assert ages[times < 1.0 - 1e-9].max() == 0.0

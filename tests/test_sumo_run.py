@@ -2,10 +2,15 @@
 
 import json
 import re
+import shutil
+from pathlib import Path
 
 import pandas as pd
+import pytest
 
 from vc_traci.cli import main
+
+ROOT = Path(__file__).resolve().parents[1]
 
 
 def shorten(folder, end_s):
@@ -30,6 +35,8 @@ def test_vc_run_outputs(metro_copy, tmp_path, capsys):
     assert summary["min_rbd_margin_m"] >= -1.0
     assert summary["followers"] == 24
     assert summary["sim_s"] >= 700.0 - 1e-6
+    for key in ("max_follower_decel_mps2", "follower_eb_steps", "max_follower_jerk_mps3"):
+        assert key in summary
     stations = {s["station"] for s in summary["stations"]}
     assert {"S01", "S02", "S03"} <= stations
     traj = pd.read_csv(out / "trajectory.csv")
@@ -121,3 +128,32 @@ max_traction = 1.5
     traj = pd.read_csv(out / "trajectory.csv")
     c00 = traj[traj.train.str.startswith("c00.")].groupby("train").position.max()
     assert c00["c00.0"] > 5000.0 and c00["c00.2"] > 5000.0  # the convoy runs together
+
+
+@pytest.mark.parametrize("name", ["metro_line", "metro_mixed"])
+def test_nominal_service_brakes_at_most_at_service_braking(name, tmp_path):
+    """No fault, no delay: no follower brakes beyond its SB and SUMO prints no emergency-
+    braking warning (before: 12 per metro_line run at S07, 80 on a mixed line)."""
+    src = ROOT / "sumo_scenarios" / name
+    folder = tmp_path / name
+    shutil.copytree(src, folder)
+    if name == "metro_mixed":  # its sumocfg names metro_line's files relative to the folder
+        shutil.copytree(ROOT / "sumo_scenarios" / "metro_line", tmp_path / "metro_line")
+    shorten(folder, 1300.0)
+    out = tmp_path / "out"
+    assert main(["run", str(folder), "--out", str(out), "--no-progress"]) == 0
+    s = json.loads((out / "summary.json").read_text())
+    assert s["collisions"] == 0 and s["min_rbd_margin_m"] >= -0.01
+    assert s["follower_eb_steps"] == 0, s["follower_eb_steps"]
+    assert s["sumo_emergency_braking_warnings"] == 0
+    sb = max(t["service_brake"] for t in _trains(folder))
+    assert s["max_follower_decel_mps2"] <= sb + 1e-6
+    stations = {st["station"] for st in s["stations"]}
+    assert "S07" in stations  # the run reaches the station where the old controller used EB
+
+
+def _trains(folder):
+    from vc_traci.config import load_scenario
+
+    sc = load_scenario(folder)
+    return [sc.train_for(sc.vehicles[t].vtype).as_dict() for c in sc.convoys for t in c[1:]]

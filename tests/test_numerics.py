@@ -1,0 +1,87 @@
+"""Non-finite data never becomes a force: NaN packets are lost, NaN states brake, and an OSQP
+failure degrades only the followers it concerns (issue 8)."""
+
+import numpy as np
+import pytest
+
+from vc_traci import qp, train
+from vc_traci.channel import T2TChannel
+from vc_traci.controller import ControllerParams, FollowerController
+from vc_traci.follower_step import FollowerStep
+from vc_traci.train import TrainParams
+
+DT = 0.1
+
+
+def _step(formulation="discrete", n=3):
+    fol = train.TrainArrays.stack([TrainParams()] * n)
+    ctrl = FollowerController(
+        ControllerParams(formulation=formulation), fol, np.full(n, 100.0), np.full(n, 1.8)
+    )
+    return FollowerStep(ctrl, T2TChannel(n, DT))
+
+
+@pytest.mark.parametrize("formulation", ["paper", "discrete"])
+def test_nan_and_inf_packets_give_finite_forces(formulation):
+    fs = _step(formulation)
+    pos, v = np.array([0.0, 0.0, 0.0]), np.array([10.0, 10.0, 10.0])
+    pred = np.full(3, 116.5)  # 16.5 m gaps at 10 m/s: 0.9 m above the safe gap
+    fs.step(0.0, pos, v, pred, np.full(3, 10.0), np.zeros(3))
+    # A NaN acceleration, an inf speed, a NaN position: all lost packets.
+    res = fs.step(
+        DT,
+        pos + 1.0,
+        v,
+        pred + 1.0,
+        np.array([10.0, np.inf, 10.0]),
+        np.array([np.nan, 0.0, 0.0]),
+    )
+    assert np.isfinite(res.out.force_n).all()
+    assert np.isfinite(res.speed_next_mps).all()
+    assert res.rx.stale[:2].all() and not res.rx.stale[2]
+    # An inf speed must not give full traction: the follower holds the last packet instead.
+    assert res.out.force_n[1] == res.out.force_n[0]
+    assert res.out.force_n[1] < 0.5 * fs.controller.force_max_n[1]
+
+
+def test_never_received_data_brakes_and_counts_infeasible():
+    fs = _step("discrete")
+    res = fs.step(0.0, np.zeros(3), np.full(3, 5.0), np.full(3, np.nan), np.zeros(3), np.zeros(3))
+    assert np.isfinite(res.out.force_n).all()
+    assert not res.out.feasible.any()
+    assert (res.accel_mps2 < 0).all()
+
+
+def test_nan_own_state_is_not_commanded():
+    fs = _step("discrete")
+    res = fs.step(
+        0.0,
+        np.array([0.0, np.nan, 0.0]),
+        np.array([5.0, 5.0, np.nan]),
+        np.full(3, 300.0),
+        np.full(3, 5.0),
+        np.zeros(3),
+    )
+    assert np.isfinite(res.out.force_n).all()
+    assert list(res.out.feasible) == [True, False, False]
+    assert np.isnan(res.speed_next_mps[2])  # the plugin sends no setSpeed for it
+
+
+def test_osqp_failure_degrades_only_the_followers_it_concerns():
+    rng = np.random.default_rng(3)
+    n = 40
+    mass = np.full(n, 383000.0)
+    fmin, fmax = -2 * mass, 2 * mass
+    ref = rng.uniform(-2, 2, n) * mass
+    ub1, ub2 = rng.uniform(-1, 3, n) * mass, rng.uniform(-1, 3, n) * mass
+    exact = qp.ExactQP().solve(ref, fmin, fmax, ub1, ub2, mass)
+    assert exact.feasible.all()
+    backend = qp.OsqpQP(n, max_iter=1)  # the solver stops at its iteration limit
+    sol = backend.solve(ref, fmin, fmax, ub1, ub2, mass)
+    assert backend.failed_solves == 1
+    assert 0 < backend.failed_followers < n  # some followers, not all, brake
+    assert sol.feasible.sum() == n - backend.failed_followers
+    upper = np.minimum(np.minimum(fmax, ub1), ub2)
+    # Every force respects (3), (18) and (21), failed or not.
+    assert (sol.force_n >= fmin - 1e-6).all() and (sol.force_n <= upper + 1e-6).all()
+    np.testing.assert_array_equal(sol.force_n[~sol.feasible], fmin[~sol.feasible])
