@@ -119,13 +119,15 @@ def _cmd_sweep(args) -> int:
 def _cmd_safety(args) -> int:
     from .safety import safety_table
 
-    table, faults = safety_table(
+    tables = safety_table(
         args.out, None if args.no_sumo else args.scenario, progress=not args.no_progress
     )
-    print(table.to_string(index=False, float_format=lambda x: f"{x:.4f}"))
-    print()
-    print(faults.to_string(index=False, float_format=lambda x: f"{x:.4f}"))
-    print(f"written: {args.out}/safety.csv, {args.out}/faults.csv")
+    for t in tables:
+        if t is not None:
+            print(t.to_string(index=False, float_format=lambda x: f"{x:.4f}"))
+            print()
+    names = "safety.csv, faults.csv" + ("" if args.no_sumo else ", sumo_faults.csv")
+    print(f"written in {args.out}: {names}")
     return 0
 
 

@@ -303,7 +303,8 @@ def safety_table(
     formulations=tuple(FORMULATIONS),
     progress: bool = True,
 ):
-    """Write ``safety.csv`` and ``faults.csv`` into ``out_dir``; return both tables."""
+    """Write ``safety.csv``, ``faults.csv`` and (with a SUMO scenario) ``sumo_faults.csv``
+    into ``out_dir``; return the three tables (the last None without a scenario)."""
     jobs = [("paper", case, dt, f) for case in PAPER_CASES for dt in dts for f in formulations]
     if scenario is not None:
         jobs += [("sumo", str(scenario), dt, f) for dt in dts for f in formulations]
@@ -324,7 +325,11 @@ def safety_table(
     out_dir = Path(out_dir)
     atomic.write_csv(out_dir / "faults.csv", faults)
     atomic.write_csv(out_dir / "safety.csv", table)
-    return table, faults
+    sumo_faults = None
+    if scenario is not None:
+        sumo_faults = sumo_fault_table(scenario, dts, progress)
+        atomic.write_csv(out_dir / "sumo_faults.csv", sumo_faults)
+    return table, faults, sumo_faults
 
 
 if __name__ == "__main__":  # child entry point of sumo_row and sumo_fault_row

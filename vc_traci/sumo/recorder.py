@@ -17,13 +17,18 @@ import pandas as pd
 
 from .. import train
 from ..standalone import TRAJECTORY_COLUMNS
-from .plugin import VirtualCouplingListener
+from .plugin import INVALID, VirtualCouplingListener
 from .routes import station_arrays
 
 STOPPED_MPS = 0.1
 PASS_BEYOND_M = 1.0
 PLATFORM_TOLERANCE_M = 1.0
 SUMO_TRAJECTORY_COLUMNS = TRAJECTORY_COLUMNS + ["edge", "lane_pos"]
+
+
+def _valid(values: np.ndarray) -> np.ndarray:
+    """SUMO's invalid value (a vehicle in transit) as NaN: it never reaches an output."""
+    return np.where(values == INVALID, np.nan, values)
 
 
 class RunRecorder:
@@ -154,7 +159,7 @@ class RunRecorder:
             "delayed": np.zeros(n, bool),
             "feasible": np.ones(n, bool),
             "edge": [r[c.VAR_ROAD_ID] for r in vc.results],
-            "lane_pos": np.array([r[c.VAR_LANEPOSITION] for r in vc.results]),
+            "lane_pos": _valid(np.array([r[c.VAR_LANEPOSITION] for r in vc.results], float)),
         }
         out = vc.last_output
         if out is not None and vc.followers:
