@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import os
+import sys
+from contextlib import contextmanager
 
 from ..errors import VcTraciError
 
@@ -53,3 +55,33 @@ def start(args: list[str], gui: bool = False):
     except sumo_errors(api) as err:
         raise SumoError(f"SUMO could not start: {str(err).strip() or type(err).__name__}") from None
     return api
+
+
+@contextmanager
+def console_silenced(enabled: bool = True):
+    """Silence file descriptors 1 and 2 while an in-process (libsumo) SUMO runs; yield a text
+    stream to the real stderr (for the progress bar).
+
+    SUMO writes its messages to the log files named on its command line *and* to the console;
+    its warnings would split the progress bar. Python exceptions still surface after the block.
+    """
+    if not enabled:
+        yield sys.stderr
+        return
+    for stream in (sys.stdout, sys.stderr):
+        stream.flush()
+    saved = [os.dup(1), os.dup(2)]
+    null = os.open(os.devnull, os.O_WRONLY)
+    real_stderr = os.fdopen(os.dup(saved[1]), "w", buffering=1)
+    try:
+        os.dup2(null, 1)
+        os.dup2(null, 2)
+        yield real_stderr
+    finally:
+        for stream in (sys.stdout, sys.stderr):
+            stream.flush()
+        os.dup2(saved[0], 1)
+        os.dup2(saved[1], 2)
+        for fd in (*saved, null):
+            os.close(fd)
+        real_stderr.close()

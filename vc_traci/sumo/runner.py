@@ -97,43 +97,44 @@ def run_scenario(
     args = sumo_args(scenario, sumo_dir, extra_sumo_args)
     if gui:
         args += ["--start", "--quit-on-end"]
-    api = connection.start(args, gui)
-    wall0 = time.perf_counter()
-    listener_id = None
-    try:
-        listener = VirtualCouplingListener(api, scenario, control=vc)
-        listener_id = api.addStepListener(listener)
-        recorder = RunRecorder(listener, scenario.trajectory_every_s)
-        end = scenario.end_s if scenario.end_s is not None else api.simulation.getEndTime()
-        bar = _progress(end if end and end > 0 else None, progress)
-        last = 0.0
-        while api.simulation.getMinExpectedNumber() > 0:
-            if end and end > 0 and api.simulation.getTime() >= end - 1e-9:
-                break
-            api.simulationStep()
-            recorder.update()
-            now = listener.time_s
-            if bar is not None and now - last >= 10.0:
-                bar.update(now - last)
-                last = now
-        sim_s = api.simulation.getTime()
-        if bar is not None:
-            bar.total = max(sim_s, 1e-9)  # every vehicle arrived before the configured end
-            bar.update(max(sim_s - last, 0.0))
-            bar.close()
-        recorder.finish()
-    except connection.sumo_errors(api) as err:
-        raise connection.SumoError(
-            f"SUMO stopped: {str(err).strip() or type(err).__name__}"
-        ) from None
-    finally:
-        # libsumo keeps step listeners across simulations of one process: remove ours.
-        if listener_id is not None:
-            api.removeStepListener(listener_id)
+    with connection.console_silenced(not gui) as console:
+        api = connection.start(args, gui)
+        wall0 = time.perf_counter()
+        listener_id = None
         try:
-            api.close()
-        except connection.sumo_errors(api):
-            pass
+            listener = VirtualCouplingListener(api, scenario, control=vc)
+            listener_id = api.addStepListener(listener)
+            recorder = RunRecorder(listener, scenario.trajectory_every_s)
+            end = scenario.end_s if scenario.end_s is not None else api.simulation.getEndTime()
+            bar = _progress(end if end and end > 0 else None, progress, console)
+            last = 0.0
+            while api.simulation.getMinExpectedNumber() > 0:
+                if end and end > 0 and api.simulation.getTime() >= end - 1e-9:
+                    break
+                api.simulationStep()
+                recorder.update()
+                now = listener.time_s
+                if bar is not None and now - last >= 10.0:
+                    bar.update(now - last)
+                    last = now
+            sim_s = api.simulation.getTime()
+            if bar is not None:
+                bar.total = max(sim_s, 1e-9)  # every vehicle arrived before the configured end
+                bar.update(max(sim_s - last, 0.0))
+                bar.close()
+            recorder.finish()
+        except connection.sumo_errors(api) as err:
+            raise connection.SumoError(
+                f"SUMO stopped: {str(err).strip() or type(err).__name__}"
+            ) from None
+        finally:
+            # libsumo keeps step listeners across simulations of one process: remove ours.
+            if listener_id is not None:
+                api.removeStepListener(listener_id)
+            try:
+                api.close()
+            except connection.sumo_errors(api):
+                pass
     wall_s = time.perf_counter() - wall0
 
     warnings, emergency_warnings = count_warnings(sumo_dir / "sumo.log")
@@ -177,13 +178,14 @@ def run_scenario(
     return RunResult(out_dir, summary, recorder)
 
 
-def _progress(total, enabled: bool):
+def _progress(total, enabled: bool, stream=None):
     if not enabled:
         return None
     from tqdm import tqdm
 
     return tqdm(
         total=total,
+        file=stream,
         unit="sim s",
         desc="simulating",
         dynamic_ncols=True,
