@@ -3,6 +3,7 @@ import subprocess
 import sys
 
 import pandas as pd
+import pytest
 
 from vc_traci.cli import main
 from vc_traci.standalone import TRAJECTORY_COLUMNS
@@ -55,3 +56,76 @@ def test_bad_parameter_is_one_line_exit_2(tmp_path):
     assert proc.stderr.strip().count("\n") == 0 and "dt" in proc.stderr
     assert "Traceback" not in proc.stderr
     assert not list(tmp_path.iterdir())
+
+
+BAD_OPTIONS = {
+    "paper_dt_tiny": (["paper", "--out", "{out}", "--dt", "1e-7"], "argument --dt: must be >="),
+    "paper_dt_inf": (["paper", "--out", "{out}", "--dt", "inf"], "argument --dt: must be finite"),
+    "paper_dt_nan": (["paper", "--out", "{out}", "--dt", "nan"], "argument --dt: must be finite"),
+    "paper_dt_zero": (["paper", "--out", "{out}", "--dt", "0"], "argument --dt: must be >="),
+    "paper_dt_huge": (["paper", "--out", "{out}", "--dt", "50"], "argument --dt: must be <= 5"),
+    "paper_gain_nan": (
+        ["paper", "--out", "{out}", "--class-k-gain", "nan"],
+        "argument --class-k-gain: must be finite",
+    ),
+    "bench_sizes_zero": (["bench", "--sizes", "0"], "argument --sizes: must be >= 1"),
+    "bench_steps_text": (["bench", "--steps", "many"], "argument --steps: must be an integer"),
+    "bench_repeats_negative": (["bench", "--repeats", "-1"], "argument --repeats: must be >= 1"),
+    "bench_too_big": (
+        ["bench", "--sizes", "100000", "--steps", "1000"],
+        "--steps: 100000 followers x 1000 steps",
+    ),
+    "bench_run_repeats_zero": (
+        ["bench-run", "--repeats", "0", "--end", "inf"],
+        "argument --repeats: must be >= 1",
+    ),
+    "compare_convoys_zero": (
+        ["compare", "sumo_scenarios/metro_line", "--out", "{out}", "--convoys", "0"],
+        "argument --convoys: must be >= 1",
+    ),
+    "compare_duration_inf": (
+        ["compare", "sumo_scenarios/metro_line", "--out", "{out}", "--duration", "inf"],
+        "argument --duration: must be finite",
+    ),
+    "sweep_workers_zero": (
+        ["sweep", "sumo_scenarios/metro_line/sweep.toml", "--out", "{out}", "--workers", "0"],
+        "argument --workers: must be >= 1",
+    ),
+}
+
+
+@pytest.mark.parametrize("case", sorted(BAD_OPTIONS))
+def test_bad_numeric_option_is_one_line_exit_2(case, tmp_path, capsys):
+    args, message = BAD_OPTIONS[case]
+    out = tmp_path / "out"
+    args = [a.format(out=out) for a in args]
+    try:
+        code = main(args)
+    except SystemExit as exc:
+        code = exc.code
+    err = capsys.readouterr().err.strip()
+    assert code == 2, err
+    assert len(err.splitlines()) == 1 and err.startswith("error: "), err
+    assert message in err, err
+    assert not out.exists()
+
+
+OUT_COMMANDS = {
+    "run": ["run", "sumo_scenarios/metro_line", "--no-progress"],
+    "paper": ["paper"],
+    "compare": ["compare", "sumo_scenarios/metro_line", "--no-progress"],
+    "sweep": ["sweep", "sumo_scenarios/metro_line/sweep.toml", "--no-progress"],
+    "safety-table": ["safety-table", "--no-sumo", "--no-progress"],
+}
+
+
+@pytest.mark.parametrize("command", sorted(OUT_COMMANDS))
+def test_unwritable_out_is_one_line_exit_2(command, tmp_path, capsys):
+    """--out under a regular file (we run as root, so permissions would not stop us)."""
+    blocker = tmp_path / "somefile"
+    blocker.write_text("x")
+    code = main([*OUT_COMMANDS[command], "--out", str(blocker / "out")])
+    err = capsys.readouterr().err.strip()
+    assert code == 2, err
+    assert len(err.splitlines()) == 1, err
+    assert f"error: --out: cannot write to {blocker / 'out'}" in err, err

@@ -77,3 +77,26 @@ def test_sweep_on_a_dask_cluster(tmp_path, metro_copy):
         )
     assert (r["ran"], r["failed"]) == (2, [])
     assert len(sweep.read_results(tmp_path / "dask" / "results.csv")) == 2
+
+
+@pytest.mark.parametrize(
+    "text, message",
+    [
+        (SPEC + "signalling = ['moving_block']\n", None),  # documented: must be accepted
+        (SPEC.replace("[2, 3]", "[2.5]"), r"grid\.convoy_size\[0\]: must be an integer"),
+        (SPEC.replace("[2, 3]", "[1]"), r"grid\.convoy_size\[0\]: must be >= 2"),
+        (SPEC + "station_policy = ['nope']\n", r"grid\.station_policy\[0\]: must be one of"),
+        (SPEC + "tau_s = [nan]\n", r"grid\.tau_s\[0\]: must be a finite number, got nan"),
+        (SPEC.replace("n_convoys = 3", "n_convoys = 2.5"), r"n_convoys: must be an integer"),
+        (SPEC.replace("300.0", "1e9"), r"duration_s: must be <= 1e\+06"),
+        (SPEC.replace("[2, 3]", "[2, 2]"), r"grid\.convoy_size: has a value twice"),
+        (SPEC.replace("[grid]\nconvoy_size = [2, 3]\n", "grid = 5\n"), r"grid: must be a table"),
+    ],
+)
+def test_spec_is_strict(tmp_path, metro_copy, text, message):
+    path = write_spec(tmp_path, metro_copy, text)
+    if message is None:
+        assert sweep.load_spec(path)["grid"]["signalling"] == ["moving_block"]
+    else:
+        with pytest.raises(ConfigError, match=message):
+            sweep.load_spec(path)

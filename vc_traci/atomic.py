@@ -11,6 +11,8 @@ import tempfile
 from contextlib import contextmanager
 from pathlib import Path
 
+from .errors import ConfigError
+
 
 @contextmanager
 def atomic_path(path: str | os.PathLike):
@@ -28,6 +30,25 @@ def atomic_path(path: str | os.PathLike):
         if os.path.exists(tmp):
             os.unlink(tmp)
         raise
+
+
+def check_out_dir(path: str | os.PathLike, field: str = "--out") -> Path:
+    """Create the output folder ``path`` (parents too) and check that files can be written in it.
+
+    Raises :class:`ConfigError` naming ``field`` when it is a file, lies under a file, or is not
+    writable, so a command fails before it computes anything.
+    """
+    path = Path(path)
+    if path.exists() and not path.is_dir():
+        raise ConfigError(field, f"{path} is a file, not a folder")
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+        fd, probe = tempfile.mkstemp(prefix=".write-probe.", dir=path)
+        os.close(fd)
+        os.unlink(probe)
+    except OSError as err:
+        raise ConfigError(field, f"cannot write to {path} ({err.strerror or err})") from None
+    return path
 
 
 def write_text(path, text: str) -> None:

@@ -6,9 +6,49 @@ Errors the user can fix (bad files, bad parameters) print one line and exit with
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 
 from .errors import VcTraciError
+
+MAX_STEPS = 10_000_000  # a run of more steps than this is refused (memory and time)
+PAPER_DURATION_S = 200.0  # paper.run_paper's case length
+
+
+class OneLineParser(argparse.ArgumentParser):
+    """argparse, but a usage error is one line ``error: <prog>: <message>`` and exit code 2."""
+
+    def error(self, message: str):
+        self.exit(2, f"error: {self.prog}: {message}\n")
+
+
+def _number(kind, lo=None, hi=None, lo_open=False):
+    """An argparse ``type=``: a finite int/float in [lo, hi] ((lo, hi] with ``lo_open``)."""
+
+    def convert(text: str):
+        try:
+            value = kind(text)
+        except (ValueError, OverflowError):
+            what = "an integer" if kind is int else "a number"
+            raise argparse.ArgumentTypeError(f"must be {what}, got {text!r}") from None
+        if not math.isfinite(value):
+            raise argparse.ArgumentTypeError(f"must be finite, got {text!r}")
+        if lo is not None and (value <= lo if lo_open else value < lo):
+            raise argparse.ArgumentTypeError(
+                f"must be {'>' if lo_open else '>='} {lo:g}, got {text}"
+            )
+        if hi is not None and value > hi:
+            raise argparse.ArgumentTypeError(f"must be <= {hi:g}, got {text}")
+        return value
+
+    convert.__name__ = kind.__name__  # argparse names the type in its messages
+    return convert
+
+
+def _check_out(path, default=None) -> None:
+    from .atomic import check_out_dir
+
+    check_out_dir(path if path is not None else default)
 
 
 def _add_controller_args(p: argparse.ArgumentParser) -> None:
@@ -24,7 +64,12 @@ def _add_controller_args(p: argparse.ArgumentParser) -> None:
         default="square",
         help="class-K function alpha (default: square, as in the paper)",
     )
-    p.add_argument("--class-k-gain", type=float, default=1.0, help="gain k of alpha (default 1)")
+    p.add_argument(
+        "--class-k-gain",
+        type=_number(float, 0.0, 1e6, lo_open=True),
+        default=1.0,
+        help="gain k of alpha (default 1)",
+    )
 
 
 def _cmd_paper(args) -> int:
@@ -32,9 +77,19 @@ def _cmd_paper(args) -> int:
     from .controller import ControllerParams
     from .paper import format_table, run_paper
 
+    steps = PAPER_DURATION_S / args.dt
+    if steps > MAX_STEPS:
+        from .errors import ConfigError
+
+        raise ConfigError(
+            "--dt",
+            f"{PAPER_DURATION_S:g} s / {args.dt:g} s = {steps:.3g} steps, more than "
+            f"{MAX_STEPS:.0e}",
+        )
     controller = ControllerParams(
         class_k=ClassK(args.class_k, args.class_k_gain), backend=args.backend
     )
+    _check_out(args.out)
     summaries = run_paper(args.out, controller, dt_s=args.dt)
     print(format_table(summaries))
     print(
@@ -47,6 +102,14 @@ def _cmd_bench(args) -> int:
     from .bench import SIZES, bench_json, format_bench, run_bench
 
     sizes = tuple(args.sizes) if args.sizes else SIZES
+    if max(sizes) * args.steps > MAX_STEPS:
+        from .errors import ConfigError
+
+        raise ConfigError(
+            "--steps",
+            f"{max(sizes)} followers x {args.steps} steps = {max(sizes) * args.steps:.3g} "
+            f"follower-steps, more than {MAX_STEPS:.0e}",
+        )
     results = run_bench(sizes, steps=args.steps, repeats=args.repeats)
     print(format_bench(results))
     if args.json:
@@ -59,6 +122,12 @@ def _cmd_run(args) -> int:
     from .sumo.runner import format_summary, run_scenario
 
     scenario = load_scenario(args.scenario)
+    if args.out is None:
+        from .sumo.runner import default_out_dir
+
+        _check_out(default_out_dir(scenario, not args.no_vc))
+    else:
+        _check_out(args.out)
     result = run_scenario(
         scenario, args.out, vc=not args.no_vc, gui=args.gui, progress=not args.no_progress
     )
@@ -69,7 +138,17 @@ def _cmd_run(args) -> int:
 
 def _cmd_bench_run(args) -> int:
     from .bench_sumo import format_ratio, run_ratio_bench
+    from .config import load_scenario
 
+    scenario = load_scenario(args.scenario)
+    if args.end is not None and args.end / scenario.step_length_s > MAX_STEPS:
+        from .errors import ConfigError
+
+        raise ConfigError(
+            "--end",
+            f"{args.end:g} s / step_length_s {scenario.step_length_s:g} s = "
+            f"{args.end / scenario.step_length_s:.3g} steps, more than {MAX_STEPS:.0e}",
+        )
     result = run_ratio_bench(args.scenario, repeats=args.repeats, end_s=args.end)
     print(format_ratio(result))
     if args.json:
@@ -83,6 +162,7 @@ def _cmd_compare(args) -> int:
     from .capacity import compare, ratio_table
 
     policies = ("convoy", "sequential") if args.policy == "both" else (args.policy,)
+    _check_out(args.out)
     table = compare(
         args.scenario,
         args.out,
@@ -98,8 +178,10 @@ def _cmd_compare(args) -> int:
 
 
 def _cmd_sweep(args) -> int:
-    from .sweep import run_sweep
+    from .sweep import load_spec, run_sweep
 
+    load_spec(args.spec)  # a bad spec is reported before anything is written
+    _check_out(args.out)
     r = run_sweep(
         args.spec,
         args.out,
@@ -119,6 +201,11 @@ def _cmd_sweep(args) -> int:
 def _cmd_safety(args) -> int:
     from .safety import safety_table
 
+    if not args.no_sumo:
+        from .config import load_scenario
+
+        load_scenario(args.scenario)
+    _check_out(args.out)
     table, faults = safety_table(
         args.out, None if args.no_sumo else args.scenario, progress=not args.no_progress
     )
@@ -130,11 +217,11 @@ def _cmd_safety(args) -> int:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = OneLineParser(
         prog="python -m vc_traci",
         description="Virtually coupled trains under a HOCBF controller, with Eclipse SUMO.",
     )
-    sub = parser.add_subparsers(dest="command", required=True)
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=OneLineParser)
 
     p = sub.add_parser("run", help="simulate a SUMO scenario folder with VC convoys")
     p.add_argument("scenario", help="scenario folder (with a .sumocfg and vc.toml) or its vc.toml")
@@ -151,8 +238,15 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("compare", help="capacity: fixed block vs moving block vs virtual coupling")
     p.add_argument("scenario", help="scenario folder")
     p.add_argument("--out", required=True, help="output folder")
-    p.add_argument("--convoys", type=int, default=40, help="convoys queued at the origin")
-    p.add_argument("--duration", type=float, default=3600.0, help="saturated period [s]")
+    p.add_argument(
+        "--convoys", type=_number(int, 1, 10_000), default=40, help="convoys queued at the origin"
+    )
+    p.add_argument(
+        "--duration",
+        type=_number(float, 0.0, 1e6, lo_open=True),
+        default=3600.0,
+        help="saturated period [s]",
+    )
     p.add_argument(
         "--policy",
         choices=("convoy", "sequential", "both"),
@@ -171,7 +265,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("sweep", help="capacity study over a parameter grid, resumable")
     p.add_argument("spec", help="sweep spec (TOML)")
     p.add_argument("--out", required=True, help="output folder (results.csv, figures)")
-    p.add_argument("--workers", type=int, default=1, help="local parallel runs")
+    p.add_argument("--workers", type=_number(int, 1, 1024), default=1, help="local parallel runs")
     p.add_argument("--scheduler", help="Dask scheduler address (pip install 'vc_traci[dask]')")
     p.add_argument("--no-progress", action="store_true")
     p.set_defaults(func=_cmd_sweep)
@@ -185,24 +279,45 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("bench-run", help="wall time of a VC run vs --no-vc, alternating, as ratio")
     p.add_argument("scenario", nargs="?", default="sumo_scenarios/metro_line")
-    p.add_argument("--repeats", type=int, default=3, help="pairs of runs (default 3)")
-    p.add_argument("--end", type=float, help="simulate only until this time [s]")
+    p.add_argument(
+        "--repeats", type=_number(int, 1, 1000), default=3, help="pairs of runs (default 3)"
+    )
+    p.add_argument(
+        "--end",
+        type=_number(float, 0.0, 1e9, lo_open=True),
+        help="simulate only until this time [s]",
+    )
     p.add_argument("--json", action="store_true", help="print a JSON line last")
     p.set_defaults(func=_cmd_bench_run)
 
     p = sub.add_parser("paper", help="reproduce the paper's case study (nominal and delay)")
     p.add_argument("--out", required=True, help="output folder")
-    p.add_argument("--dt", type=float, default=0.02, help="step length [s] (default 0.02)")
+    p.add_argument(
+        "--dt",
+        type=_number(float, 1e-4, 5.0),
+        default=0.02,
+        help="step length [s], 1e-4 to 5 (default 0.02)",
+    )
     _add_controller_args(p)
     p.set_defaults(func=_cmd_paper)
 
     p = sub.add_parser("bench", help="controller cost per follower-step, exact vs osqp")
     p.add_argument("--json", action="store_true", help="print a JSON line last")
     p.add_argument(
-        "--sizes", type=int, nargs="+", help="follower counts (default 2 100 1000 10000)"
+        "--sizes",
+        type=_number(int, 1, 1_000_000),
+        nargs="+",
+        help="follower counts (default 2 100 1000 10000)",
     )
-    p.add_argument("--steps", type=int, default=500, help="control steps per measurement")
-    p.add_argument("--repeats", type=int, default=3, help="best of this many runs")
+    p.add_argument(
+        "--steps",
+        type=_number(int, 1, MAX_STEPS),
+        default=500,
+        help="control steps per measurement",
+    )
+    p.add_argument(
+        "--repeats", type=_number(int, 1, 1000), default=3, help="best of this many runs"
+    )
     p.set_defaults(func=_cmd_bench)
     return parser
 

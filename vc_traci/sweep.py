@@ -32,7 +32,8 @@ import tempfile
 from concurrent.futures import ThreadPoolExecutor, as_completed
 from pathlib import Path
 
-from .config import _number, _read_toml
+from . import checks
+from .config import STATION_POLICIES, _read_toml
 from .errors import ConfigError, VcTraciError
 from .isolation import run_json_child
 
@@ -45,6 +46,19 @@ GRID_KEYS = {
     "station_policy": str,
     "class_k": str,
     "n_convoys": int,
+    "signalling": str,
+}
+# Each grid value: (low, low excluded, high) for numbers, the choices for strings.
+GRID_RANGES = {
+    "convoy_size": (2, False, 100),
+    "tau_s": (0.0, False, checks.MAX_TIME_S),
+    "d0_m": (0.0, True, 1e4),
+    "eps_c_s": (0.0, True, 1e4),
+    "headway_s": (0.0, False, 1e6),
+    "n_convoys": (1, False, 10_000),
+    "station_policy": STATION_POLICIES,
+    "class_k": ("square", "signed_square", "linear"),
+    "signalling": ("fixed_block", "moving_block"),
 }
 METRICS = [
     "trains_per_h",
@@ -61,41 +75,50 @@ SPEC_KEYS = {"scenario", "duration_s", "mode", "n_convoys", "grid"}
 
 
 def load_spec(path: str | Path) -> dict:
+    """Load and validate a sweep spec; every problem names the spec file and the field."""
     path = Path(path)
     src = str(path)
     data = _read_toml(path)
-    for key in data:
-        if key not in SPEC_KEYS:
-            raise ConfigError(key, f"unknown key (known: {sorted(SPEC_KEYS)})", src)
-    if "scenario" not in data or not isinstance(data["scenario"], str):
+    checks.check_keys(data, SPEC_KEYS, "", src)
+    if "scenario" not in data:
         raise ConfigError("scenario", "missing: the scenario folder to study", src)
+    checks.string(data["scenario"], "scenario", src)
     scenario = (path.parent / data["scenario"]).resolve()
     if not scenario.exists():
         raise ConfigError("scenario", f"no such folder: {scenario}", src)
-    duration = _number(data, "duration_s", src)
+    if "duration_s" not in data:
+        raise ConfigError("duration_s", "missing", src)
+    duration = checks.number(data["duration_s"], "duration_s", src, lo=0.0, lo_open=True, hi=1e6)
     from .capacity import MODES
 
-    mode = data.get("mode", "virtual_coupling")
-    if mode not in MODES:
-        raise ConfigError("mode", f"must be one of {MODES}, got {mode!r}", src)
-    n_convoys = int(_number(data, "n_convoys", src, default=30))
+    mode = checks.string(data.get("mode", "virtual_coupling"), "mode", src, MODES)
+    n_convoys = checks.number(
+        data.get("n_convoys", 30), "n_convoys", src, lo=1, hi=10_000, integer=True
+    )
     grid = data.get("grid")
-    if not isinstance(grid, dict) or not grid:
+    if grid is None:
         raise ConfigError("grid", "missing: a table of parameter = [values]", src)
+    checks.table(grid, "grid", src, "a table of parameter = [values]")
+    if not grid:
+        raise ConfigError("grid", "empty: give at least one parameter = [values]", src)
+    checks.check_keys(grid, GRID_KEYS, "grid.", src, "parameter")
     for key, values in grid.items():
-        if key not in GRID_KEYS:
-            raise ConfigError(f"grid.{key}", f"unknown parameter (known: {sorted(GRID_KEYS)})", src)
         if not isinstance(values, list) or not values:
-            raise ConfigError(f"grid.{key}", "must be a non-empty list of values", src)
-        kind = GRID_KEYS[key]
-        for v in values:
-            ok = (
-                isinstance(v, str)
-                if kind is str
-                else (isinstance(v, (int, float)) and not isinstance(v, bool))
+            raise ConfigError(
+                f"grid.{key}",
+                f"must be a non-empty list of values, got {checks.describe(values)}",
+                src,
             )
-            if not ok:
-                raise ConfigError(f"grid.{key}", f"{v!r} is not a {kind.__name__}", src)
+        kind, rng = GRID_KEYS[key], GRID_RANGES[key]
+        for i, v in enumerate(values):
+            name = f"grid.{key}[{i}]"
+            if kind is str:
+                checks.string(v, name, src, rng)
+            else:
+                lo, lo_open, hi = rng
+                checks.number(v, name, src, lo=lo, lo_open=lo_open, hi=hi, integer=kind is int)
+        if len(set(values)) != len(values):
+            raise ConfigError(f"grid.{key}", f"has a value twice ({values})", src)
     return {
         "scenario": str(scenario),
         "duration_s": duration,
