@@ -1,0 +1,638 @@
+#!/usr/bin/env python3
+"""Mutation check: do the tests fail when the code is wrong?
+
+A curated, data-driven list of single small changes ("mutants") to the control math, the T2T
+channel, the SUMO step, the recorder and the metrics. Each mutant is applied alone to a fresh
+copy of the repository tree in a temporary folder (the working tree is never touched), then a
+chosen subset of the test suite runs there (``pytest -x -q -p no:cacheprovider``, with
+PYTHONPATH and cwd in the copy and a timeout per mutant). A mutant is *killed* when the tests
+fail, *survived* when they pass, *timeout* when they exceed the time limit (killed, but reported
+separately) and *error* when it cannot be applied (its snippet is not found exactly once: the
+mutant list is out of step with the code).
+
+    python tools/mutation_check.py --jobs 2            # everything; table and kill rate
+    python tools/mutation_check.py --list              # the mutants, no run
+    python tools/mutation_check.py --only qp-exact-no-fallback ctrl-age-ignored
+    python tools/mutation_check.py --json result.json  # also a machine-readable result
+
+Mutants marked ``equivalent="reason"`` cannot change any observable behaviour; they are still
+run and reported, and the README lists them with the reason.
+"""
+
+from __future__ import annotations
+
+import argparse
+import glob
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+IGNORE = shutil.ignore_patterns(
+    ".git", ".venv", ".ci-venv", "runs", "__pycache__", ".pytest_cache", ".ruff_cache",
+    ".hypothesis", "*.egg-info", "build",
+)  # fmt: skip
+PYTEST_ARGS = ["-x", "-q", "-p", "no:cacheprovider", "--hypothesis-seed=0"]
+DEFAULT_TIMEOUT_S = 120.0
+
+# --- test subsets -----------------------------------------------------------------------------
+# Fast unit tests first: with -x a killed mutant usually stops within a second or two.
+UNIT = [
+    "tests/test_spacing_reference.py",
+    "tests/test_barriers.py",
+    "tests/test_train.py",
+    "tests/test_speed_limits.py",
+    "tests/test_channel.py",
+    "tests/test_metrics.py",
+    "tests/test_mutation_kills_units.py",
+    "tests/test_qp_properties.py",
+]
+STANDALONE = ["tests/test_paper_case.py", "tests/test_safety_random.py"]
+SUMO = [
+    "tests/test_mutation_kills_sumo.py",
+    "tests/test_sumo_equivalence.py",
+    "tests/test_sumo_run.py",
+]
+CONTROL = UNIT + STANDALONE + ["tests/test_sumo_equivalence.py"]
+CHANNEL = UNIT + STANDALONE
+PLUGIN = ["tests/test_mutation_kills_units.py", *SUMO]
+METRICS = ["tests/test_metrics.py", "tests/test_mutation_kills_sumo.py", "tests/test_sumo_run.py"]
+STOPPING = ["tests/test_mutation_kills_units.py", "tests/test_compare.py"]
+
+TESTS_FOR_FILE = {
+    "vc_traci/spacing.py": CONTROL,
+    "vc_traci/barriers.py": CONTROL,
+    "vc_traci/discrete_barriers.py": CONTROL,
+    "vc_traci/qp.py": CONTROL,
+    "vc_traci/reference.py": CONTROL,
+    "vc_traci/train.py": CONTROL,
+    "vc_traci/controller.py": CONTROL,
+    "vc_traci/speed_limits.py": UNIT + SUMO,
+    "vc_traci/stopping.py": STOPPING,
+    "vc_traci/channel.py": CHANNEL,
+    "vc_traci/sumo/plugin.py": PLUGIN,
+    "vc_traci/sumo/routes.py": PLUGIN,
+    "vc_traci/sumo/recorder.py": METRICS,
+    "analysis/metrics.py": METRICS,
+}
+
+
+@dataclass(frozen=True)
+class Mutant:
+    id: str
+    file: str
+    original: str  # must occur exactly once in ``file``
+    replacement: str
+    breaks: str  # what the change breaks
+    equivalent: str | None = None  # why it cannot be observed, if it cannot
+    tests: tuple[str, ...] | None = None  # overrides TESTS_FOR_FILE
+
+    def test_files(self) -> list[str]:
+        return list(self.tests) if self.tests else TESTS_FOR_FILE[self.file]
+
+
+SP, BA, DB, QP = (
+    "vc_traci/spacing.py",
+    "vc_traci/barriers.py",
+    "vc_traci/discrete_barriers.py",
+    "vc_traci/qp.py",
+)
+RE, TR, SL, ST = (
+    "vc_traci/reference.py",
+    "vc_traci/train.py",
+    "vc_traci/speed_limits.py",
+    "vc_traci/stopping.py",
+)
+CH, CT = "vc_traci/channel.py", "vc_traci/controller.py"
+PL, RO, RC = "vc_traci/sumo/plugin.py", "vc_traci/sumo/routes.py", "vc_traci/sumo/recorder.py"
+ME = "analysis/metrics.py"
+
+# fmt: off
+MUTANTS = [
+    # --- spacing (4)-(7) ---
+    Mutant("gap-no-length", SP, "return pred_position_m - follower_position_m - pred_length_m",
+           "return pred_position_m - follower_position_m", "gap (4) without L_{i-1}"),
+    Mutant("theta-sign", SP, "v * v / (2.0 * follower_sb) - vp * vp",
+           "v * v / (2.0 * follower_sb) + vp * vp", "theta (6) adds the predecessor's term"),
+    Mutant("theta-pred-uses-sb", SP, "vp * vp / (2.0 * pred_eb)", "vp * vp / (2.0 * follower_sb)",
+           "theta (6) with SB_i for the predecessor"),
+    Mutant("safe-gap-no-max", SP, "return np.maximum(theta, 0.0) + d0_m", "return theta + d0_m",
+           "safe gap (5) without max(theta, 0)"),
+    Mutant("safe-gap-no-d0", SP, "return np.maximum(theta, 0.0) + d0_m",
+           "return np.maximum(theta, 0.0)", "safe gap (5) without d0"),
+    # --- barriers (15)-(21), class K ---
+    Mutant("b1-theta-sign", BA, "return gap_m - braking_difference_m - d0_m",
+           "return gap_m + braking_difference_m - d0_m", "b1 (15) adds theta"),
+    Mutant("b1-no-d0", BA, "return gap_m - braking_difference_m - d0_m",
+           "return gap_m - braking_difference_m", "b1 (15) without d0"),
+    Mutant("b2-no-d0", BA, "return gap_m - d0_m", "return gap_m", "b2 (16) without d0"),
+    Mutant("alpha-square-linear", BA, "out = b * b", "out = b", "alpha = b instead of b^2"),
+    Mutant("alpha-signed-unsigned", BA, "out = b * np.abs(b)", "out = b * b",
+           "signed_square loses its sign"),
+    Mutant("alpha-gain-ignored", BA, "return out if self.gain == 1.0 else self.gain * out",
+           "return out", "class-K gain ignored"),
+    Mutant("dalpha-signed-sign", BA, "return 2.0 * self.gain * np.abs(b)",
+           "return 2.0 * self.gain * b", "d alpha/db of b|b| without abs"),
+    Mutant("dalpha-linear-zero", BA, "np.full_like(np.asarray(b, dtype=float), self.gain)",
+           "np.full_like(np.asarray(b, dtype=float), 0.0)", "d alpha/db of k b is 0"),
+    Mutant("eq18-resistance-sign", BA, "(resistance_n / msb - 1.0) * follower_speed_mps",
+           "(resistance_n / msb + 1.0) * follower_speed_mps", "(18): -1 v_i term sign"),
+    Mutant("eq18-pred-term-sign", BA, "(pred_accel_mps2 / pred_emergency_brake + 1.0)",
+           "(pred_accel_mps2 / pred_emergency_brake - 1.0)", "(18): (a/EB + 1) v_{i-1} sign"),
+    Mutant("eq18-no-alpha", BA, "+ alpha.alpha(b1)\n", "\n", "(18) without alpha(b1)"),
+    Mutant("eq18-g-uses-eb", BA, "msb = mass_kg * service_brake",
+           "msb = mass_kg * pred_emergency_brake", "(18) scaled by EB_{i-1} instead of SB_i"),
+    Mutant("eq18-standstill-always-ok", BA, "np.where(h >= 0.0, np.inf, -np.inf)",
+           "np.where(h >= 0.0, np.inf, np.inf)", "(18) at v_i = 0 never fails"),
+    Mutant("eq21-rel-speed-sign", BA, "rel_speed = pred_speed_mps - follower_speed_mps",
+           "rel_speed = follower_speed_mps - pred_speed_mps", "(21): b2' sign"),
+    Mutant("eq21-no-dalpha-term", BA, "pred_accel_mps2 + alpha.dalpha(b2) * rel_speed",
+           "pred_accel_mps2", "(21) without alpha'(b2) b2'"),
+    Mutant("eq21-psi1-no-alpha", BA, "psi1 = rel_speed + alpha.alpha(b2)", "psi1 = rel_speed",
+           "(21): psi1 without alpha(b2)"),
+    Mutant("eq21-no-resistance", BA, "return resistance_n + mass_kg * (", "return mass_kg * (",
+           "(21) without r/M"),
+    # --- discrete barriers ---
+    Mutant("worst-case-age-ignored", DB,
+           "n = np.rint(np.asarray(age_s) / dt_s) + float(extra_steps)",
+           "n = 0.0 * np.asarray(age_s) + float(extra_steps)",
+           "worst-case predecessor ignores the packet age"),
+    Mutant("worst-case-no-extra-steps", DB,
+           "n = np.rint(np.asarray(age_s) / dt_s) + float(extra_steps)",
+           "n = np.rint(np.asarray(age_s) / dt_s)", "worst-case predecessor: extra steps dropped"),
+    Mutant("worst-case-distance-sum", DB, "dv * k * (k + 1.0) / 2.0", "dv * k * (k - 1.0) / 2.0",
+           "worst-case predecessor distance (sum over Euler steps) off"),
+    Mutant("worst-case-speed-unclipped", DB, "np.maximum(speed_mps - n * dv, 0.0)",
+           "speed_mps - n * dv", "worst-case predecessor rolls backwards"),
+    Mutant("worst-case-steps-unclipped", DB, "k = np.minimum(n, np.floor(speed_mps / dv))",
+           "k = n", "worst-case predecessor keeps braking distance after standstill"),
+    Mutant("discrete-no-km", DB, "lin = dt_s + k_m", "lin = dt_s",
+           "discrete RBD bound without its margin term k_m v"),
+    Mutant("discrete-no-cm", DB, "c1 = gap_next_free_m + pred_braking_m - d0_m - c_m",
+           "c1 = gap_next_free_m + pred_braking_m - d0_m",
+           "discrete RBD bound without its margin term c_m"),
+    Mutant("discrete-no-pred-braking", DB,
+           "c1 = gap_next_free_m + pred_braking_m - d0_m - c_m",
+           "c1 = gap_next_free_m - d0_m - c_m", "discrete RBD: predecessor braking distance"),
+    Mutant("discrete-km-sign", DB,
+           "k_m = (pred_eb - follower_sb) * dt_s / (2.0 * follower_sb)\n    pred_braking_m",
+           "k_m = (follower_sb - pred_eb) * dt_s / (2.0 * follower_sb)\n    pred_braking_m",
+           "discrete RBD: margin k_m negative"),
+    Mutant("discrete-no-tolerance", DB, "BOUNDARY_TOLERANCE_M = 1e-6", "BOUNDARY_TOLERANCE_M = 0.0",
+           "a follower exactly on the boundary becomes infeasible by rounding"),
+    Mutant("discrete-huge-tolerance", DB, "BOUNDARY_TOLERANCE_M = 1e-6",
+           "BOUNDARY_TOLERANCE_M = 1.0", "1 m inside the unsafe set counts as feasible"),
+    Mutant("discrete-standstill-no-dt", DB, "np.maximum(c2, 0.0) / dt_s", "np.maximum(c2, 0.0)",
+           "discrete b2' >= 0 bound not divided by dt"),
+    Mutant("discrete-standstill-no-d0", DB, "c2 = gap_next_free_m - d0_m", "c2 = gap_next_free_m",
+           "discrete b2 without d0"),
+    Mutant("speed-to-force-no-resistance", DB,
+           "resistance_n + mass_kg * (v_next_max_mps - speed_mps) / dt_s",
+           "mass_kg * (v_next_max_mps - speed_mps) / dt_s",
+           "speed_bound_to_force forgets the resistance"),
+    # --- QP (22) ---
+    Mutant("qp-mask-strict", QP, "return np.minimum(ub_rbd_n, ub_standstill_n) >= force_min_n",
+           "return np.minimum(ub_rbd_n, ub_standstill_n) > force_min_n",
+           "feasibility mask: a bound exactly at -M B counts as infeasible"),
+    Mutant("qp-mask-no-standstill", QP,
+           "return np.minimum(ub_rbd_n, ub_standstill_n) >= force_min_n",
+           "return ub_rbd_n >= force_min_n", "feasibility mask ignores (21)"),
+    Mutant("qp-exact-no-standstill", QP,
+           "upper = np.minimum(np.minimum(force_max_n, ub_rbd_n), ub_standstill_n)",
+           "upper = np.minimum(force_max_n, ub_rbd_n)", "exact QP ignores (21)"),
+    Mutant("qp-exact-no-box", QP,
+           "upper = np.minimum(np.minimum(force_max_n, ub_rbd_n), ub_standstill_n)",
+           "upper = np.minimum(ub_rbd_n, ub_standstill_n)", "exact QP ignores M T"),
+    Mutant("qp-exact-no-fallback", QP, "if not feasible.all():\n            force = np.where(",
+           "if False:\n            force = np.where(", "exact QP skips the infeasible fallback"),
+    Mutant("qp-osqp-no-fallback", QP,
+           "force = np.where(feasible, result.x[:n] * mass_kg, force_min_n)",
+           "force = result.x[:n] * mass_kg", "OSQP backend skips the infeasible fallback"),
+    Mutant("qp-osqp-rows-not-relaxed", QP,
+           "u[cap : cap + n] = np.where(feasible, ub_rbd_n / mass_kg, np.inf)",
+           "u[cap : cap + n] = ub_rbd_n / mass_kg",
+           "OSQP: an infeasible follower makes the shared problem infeasible"),
+    Mutant("qp-osqp-no-standstill", QP,
+           "u[2 * cap : 2 * cap + n] = np.where(feasible, ub_standstill_n / mass_kg, np.inf)",
+           "u[2 * cap : 2 * cap + n] = np.inf", "OSQP ignores (21)"),
+    Mutant("qp-osqp-q-sign", QP,
+           "q[:n] = -2.0 * self._cost_weight", "q[:n] = 2.0 * self._cost_weight",
+           "OSQP minimises towards -u_ref"),
+    Mutant("qp-osqp-p-no-h", QP, "P = sp.diags(np.full(n, 2.0 * self._cost_weight)).tocsc()",
+           "P = sp.diags(np.full(n, 2.0)).tocsc()", "OSQP: H in q but not in P"),
+    Mutant("slack-mid-uses-hi", QP, "(h * force_ref_n + rho * lo) / (h + rho)",
+           "(h * force_ref_n + rho * hi) / (h + rho)", "slack QP: middle piece"),
+    Mutant("slack-top-weight", QP, "(h + 2.0 * rho)", "(h + rho)", "slack QP: upper piece"),
+    Mutant("slack-no-lower-clip", QP, "return np.minimum(np.maximum(u, force_min_n), force_max_n)",
+           "return np.minimum(u, force_max_n)", "slack QP below -M B"),
+    # --- reference (11)-(13) ---
+    Mutant("eq11-gain", RE, "(2.0 / eps_c_s) * (deviation_m", "(1.0 / eps_c_s) * (deviation_m",
+           "(11) with 1/eps_c"),
+    Mutant("eq11-rel-speed-sign", RE, "deviation_m + pred_speed_mps - follower_speed_mps",
+           "deviation_m - pred_speed_mps + follower_speed_mps", "(11): relative speed sign"),
+    Mutant("eq11-no-pred-accel", RE, ") + pred_accel_mps2", ")", "(11) without a_{i-1}"),
+    Mutant("eq12-zero-brakes", RE, "np.where(pred_accel_rx_mps2 >= 0.0, 0.0, -service_brake)",
+           "np.where(pred_accel_rx_mps2 > 0.0, 0.0, -service_brake)",
+           "(12): a_{i-1} = 0 service-brakes"),
+    Mutant("eq12-ignored", RE, "return np.where(stale, degraded, nominal_mps2)",
+           "return nominal_mps2", "(12) never used"),
+    Mutant("eq13-no-resistance", RE, "mass_kg * accel_mps2 + resistance_n",
+           "mass_kg * accel_mps2", "(13) does not compensate resistance"),
+    Mutant("eq13-no-lower-sat", RE,
+           "np.minimum(np.maximum(mass_kg * accel_mps2 + resistance_n, force_min_n), force_max_n)",
+           "np.minimum(mass_kg * accel_mps2 + resistance_n, force_max_n)", "(13) below -M B"),
+    # --- train (1)-(3) ---
+    Mutant("davis-no-v2", TR, "(c0 + speed_mps * (c1 + c2 * speed_mps)) * mass_kg",
+           "(c0 + speed_mps * (c1 + c2)) * mass_kg", "Davis (2) without v^2"),
+    Mutant("limits-brake-is-sb", TR, "-trains.mass_kg * trains.max_brake",
+           "-trains.mass_kg * trains.service_brake", "(3): -M SB instead of -M B"),
+    Mutant("limits-traction-is-brake", TR, "trains.mass_kg * trains.max_traction",
+           "trains.mass_kg * trains.max_brake", "(3): M B instead of M T"),
+    Mutant("dynamics-sign", TR, "(force_n - resistance(speed_mps, trains))",
+           "(force_n + resistance(speed_mps, trains))", "(1): resistance pushes"),
+    Mutant("euler-rolls-back", TR, "v_new = np.maximum(speed_mps + accel_mps2 * dt_s, 0.0)",
+           "v_new = speed_mps + accel_mps2 * dt_s", "Euler step without max(..., 0)"),
+    Mutant("euler-explicit", TR, "return position_m + v_new * dt_s, v_new",
+           "return position_m + speed_mps * dt_s, v_new", "explicit instead of SUMO's Euler"),
+    Mutant("pair-check-equal-ok", TR, "if follower.service_brake >= predecessor.emergency_brake:",
+           "if follower.service_brake > predecessor.emergency_brake:", "SB_i = EB_{i-1} accepted"),
+    # --- speed limits ---
+    Mutant("limits-curve-factor", SL, "(2.0 * np.asarray(decel_mps2))", "np.asarray(decel_mps2)",
+           "braking curve with b instead of 2 b"),
+    Mutant("limits-ahead-ignored", SL,
+           "s = (np.asarray(position_m, dtype=float) + ahead_m)[:, None]",
+           "s = np.asarray(position_m, dtype=float)[:, None]",
+           "allowed speed ignores the step's own travel"),
+    Mutant("limits-behind-apply", SL, "return np.where(self._ends > s, curve, np.inf).min(axis=1)",
+           "return curve.min(axis=1)", "limits already passed still apply"),
+    Mutant("limits-last-segment-ends", SL, "np.full((len(self.starts_m), 1), np.inf)",
+           "np.full((len(self.starts_m), 1), 0.0)", "the last segment ends at 0"),
+    Mutant("limit-at-boundary", SL, "idx = np.maximum((self.starts_m <= s).sum(axis=1) - 1, 0)",
+           "idx = np.maximum((self.starts_m < s).sum(axis=1) - 1, 0)",
+           "limit at a segment's start is the previous one"),
+    # --- stopping (sequential policy) ---
+    Mutant("stop-curve-factor", ST, "np.sqrt(2.0 * decel_mps2 * np.maximum(remaining_m, 0.0))",
+           "np.sqrt(decel_mps2 * np.maximum(remaining_m, 0.0))", "stopping curve with b"),
+    Mutant("stop-arrive-moving", ST, "& (remaining < ARRIVED_WITHIN_M) & (speed_mps < AT_REST_MPS)",
+           "& (remaining < ARRIVED_WITHIN_M)", "arrival without being at rest"),
+    Mutant("stop-no-dwell", ST,
+           "self.dwell_until[arrive] = t_s + self.dwell_s[self._rows, k][arrive]",
+           "self.dwell_until[arrive] = t_s", "dwell time ignored"),
+    Mutant("stop-no-hold", ST, "return np.where(dwelling, -self.decel_mps2, cap)", "return cap",
+           "dwelling follower not held at rest"),
+    # --- channel (9) ---
+    Mutant("ch-tprime-inclusive", CH, "(send_s > self._start + _TIME_EPS)",
+           "(send_s >= self._start - _TIME_EPS)", "(9): the packet of t' is delayed too"),
+    Mutant("ch-tsecond-early", CH, "(send_s < self._end - _TIME_EPS)",
+           "(send_s < self._end - 2.0 * self._tau)", "(9): delays end 2 tau before t''"),
+    Mutant("ch-tsecond-inclusive", CH, "(send_s < self._end - _TIME_EPS)",
+           "(send_s <= self._end + _TIME_EPS)", "(9): the packet of t'' counts as in the episode",
+           equivalent="a packet sent at s = t'' is delivered at min(s + tau, t'') = s, exactly "
+           "when it is not delayed; np.maximum.at with the send time leaves it unchanged"),
+    Mutant("ch-no-min-tsecond", CH,
+           "late = np.minimum(send_s + self._tau[active], self._end[active])",
+           "late = send_s + self._tau[active]", "(9): min(s + tau, t'') dropped"),
+    Mutant("ch-overlap-last-wins", CH, "np.maximum.at(deliver, self._link[active], late)",
+           "deliver[self._link[active]] = late", "overlapping episodes: last, not larger delay"),
+    Mutant("ch-episode-link-unchecked", CH, "active &= self._link < n_links", "pass",
+           "an episode on a link beyond the channel raises"),
+    Mutant("ch-loss-inverted", CH, "deliver[self._rng.random(n_links) < self.loss_probability]",
+           "deliver[self._rng.random(n_links) >= self.loss_probability]", "random loss of 1 - p"),
+    Mutant("ch-random-delay-range", CH, "self._rng.uniform(0.0, self.tau_max_s, n_links)",
+           "self._rng.uniform(0.0, 2.0 * self.tau_max_s, n_links)", "random delays up to 2 tau"),
+    Mutant("ch-stale-threshold", CH, "self.stale_after_s = 0.5 * dt_s if",
+           "self.stale_after_s = 1.5 * dt_s if", "a one-step-old packet counts as fresh"),
+    Mutant("ch-freshest-argmin", CH,
+           "row = np.argmax(sent, axis=0)", "row = np.argmin(sent, axis=0)",
+           "the follower keeps the oldest, not the freshest packet"),
+    Mutant("ch-due-early", CH, "due = self._deliver <= t_s + _TIME_EPS",
+           "due = self._deliver <= t_s + self.dt_s", "packets arrive one step early"),
+    Mutant("ch-fastpath-in-flight", CH,
+           "if self._sent_at == t_s and t_s + _TIME_EPS >= self._in_flight_until:",
+           "if self._sent_at == t_s:", "fast path while packets are in flight"),
+    Mutant("ch-capacity-short", CH, "_TIME_EPS)) + 2", "_TIME_EPS)) + 1",
+           "ring buffer one packet short for delays that are not whole steps"),
+    # --- controller ---
+    Mutant("ctrl-age-ignored", CT, "if age.any():", "if False:",
+           "discrete formulation ignores the packet age"),
+    Mutant("ctrl-reference-extra-step", CT,
+           "rx_position_m, rx_speed_mps, age, self.pred_emergency_brake, dt_s, 0",
+           "rx_position_m, rx_speed_mps, age, self.pred_emergency_brake, dt_s, 1",
+           "worst case now taken one step ahead"),
+    Mutant("ctrl-tau-max-ignored", CT, "stale = age > p.tau_max_s + 0.5 * dt_s",
+           "stale = age > 0.5 * dt_s", "(12) for every delay, not only beyond tau_max"),
+    Mutant("ctrl-no-eb-cap", CT,
+           "force_min = np.maximum(force_min, r - f.mass_kg * f.emergency_brake)",
+           "force_min = force_min", "discrete: braking not capped at EB"),
+    Mutant("ctrl-no-speed-cap", CT,
+           "force_max = np.minimum(np.maximum(cap, floor), self.force_max_n)",
+           "force_max = self.force_max_n", "speed-limit cap on traction dropped"),
+    Mutant("ctrl-speed-cap-no-sb-floor", CT,
+           "floor = np.maximum(force_min, r - f.mass_kg * f.service_brake)", "floor = force_min",
+           "speed-limit cap brakes harder than SB"),
+    Mutant("ctrl-speed-cap-no-resistance", CT,
+           "cap = r + f.mass_kg * (speed_limit_mps - speed_mps) / dt_s",
+           "cap = f.mass_kg * (speed_limit_mps - speed_mps) / dt_s",
+           "speed-limit cap forgets the resistance"),
+    Mutant("ctrl-deviation-no-max", CT, "deviation = np.minimum(b1, b2)", "deviation = b1",
+           "deviation (14) without max(theta, 0)"),
+    Mutant("ctrl-no-accel-cap", CT, "a_ref = np.minimum(a_ref, accel_cap_mps2)", "a_ref = a_ref",
+           "stopping-law cap on the reference ignored"),
+    Mutant("ctrl-emergency-at-sb", CT,
+           "fallback = np.maximum(force_min, r - f.mass_kg * f.emergency_brake)",
+           "fallback = np.maximum(force_min, r - f.mass_kg * f.service_brake)",
+           "`emergency` fallback brakes at SB"),
+    Mutant("ctrl-full-goes-slack", CT,
+           'if sol.feasible.all() or p.infeasible_braking == "full":', "if sol.feasible.all():",
+           "`full` infeasible handling takes the slack path"),
+    Mutant("ctrl-slack-nan-ref", CT, "ref = np.nan_to_num(force_ref, nan=-np.inf)",
+           "ref = force_ref", "slack path: no data gives NaN force"),
+    Mutant("ctrl-slack-weight", CT, "p.slack_weight * p.cost_weight,", "p.cost_weight,",
+           "slack path: rho = H instead of slack_weight H"),
+    Mutant("ctrl-discrete-pred-not-braking", CT,
+           "v_next = np.maximum(pred_speed_now_mps - self.pred_emergency_brake * dt_s, 0.0)",
+           "v_next = pred_speed_now_mps", "discrete: predecessor not braking through the step"),
+    Mutant("ctrl-discrete-free-gap-no-length", CT,
+           "free_gap = pred_now_m + v_next * dt_s - position_m - self.pred_length_m",
+           "free_gap = pred_now_m + v_next * dt_s - position_m", "discrete: gap without L_{i-1}"),
+    # --- SUMO step ---
+    Mutant("plugin-no-track-limits", PL, "limit = np.minimum(track, self.follower_max_speed)",
+           "limit = self.follower_max_speed", "the plugin drops the track speed limits"),
+    Mutant("plugin-no-vtype-limit", PL, "limit = np.minimum(track, self.follower_max_speed)",
+           "limit = track", "the plugin drops the vType's maxSpeed"),
+    Mutant("plugin-curve-from-here", PL,
+           "SPEED_CURVE_FRACTION * self.follower_params.service_brake, f_v * self.dt_s",
+           "SPEED_CURVE_FRACTION * self.follower_params.service_brake, 0.0",
+           "braking curves evaluated from before the step"),
+    Mutant("plugin-virtual-no-d0", PL, "+ self.scenario.controller.d0_m\n", "\n",
+           "virtual predecessor d0 short of the route end: followers never leave"),
+    Mutant("plugin-infeasible-not-counted", PL,
+           "self.infeasible_steps += int(np.count_nonzero(~out.feasible))",
+           "self.infeasible_steps += 0", "infeasible steps not counted"),
+    Mutant("plugin-overspeed-vs-vtype", PL,
+           "return self.speed[f] - self.speed_profile.limit_at(self.position[f])",
+           "return self.speed[f] - self.follower_max_speed", "overspeed against maxSpeed only"),
+    Mutant("routes-later-limits-dropped", RO, "if not limits or limits[-1][1] != limit:",
+           "if not limits:", "later speed-limit changes along a route dropped"),
+    Mutant("routes-limit-vs-first", RO, "if not limits or limits[-1][1] != limit:",
+           "if not limits or limits[0][1] != limit:", "a return to the first limit dropped"),
+    # --- recorder ---
+    Mutant("rec-margin-best-follower", RC,
+           "self.min_margin = min(self.min_margin, float(margins.min()))",
+           "self.min_margin = min(self.min_margin, float(margins.max()))",
+           "min RBD margin over the best follower instead of the worst"),
+    Mutant("rec-overspeed-disabled", RC,
+           "self.max_overspeed = max(self.max_overspeed, float(vc.overspeed_mps().max()))",
+           "pass", "overspeed check disabled"),
+    Mutant("rec-overspeed-best", RC,
+           "float(vc.overspeed_mps().max())", "float(vc.overspeed_mps().min())",
+           "max overspeed over the best follower"),
+    Mutant("rec-platform-check-off", RC, "arrive = stopped & at_platform & ~dwelling",
+           "arrive = stopped & ~dwelling", "a stop anywhere counts as a station stop"),
+    Mutant("rec-pass-line", RC,
+           "self._line = self._end_k + PASS_BEYOND_M", "self._line = self._end_k",
+           "passes measured at the platform end, not 1 m beyond"),
+    Mutant("rec-pass-no-interpolation", RC, "t - vc.dt_s * (1.0 - frac)", "t",
+           "pass time not interpolated"),
+    # --- metrics ---
+    Mutant("metrics-rate-n", ME, "return 3600.0 * (len(times) - 1) / (times[-1] - times[0])",
+           "return 3600.0 * len(times) / (times[-1] - times[0])", "rate with n instead of n - 1"),
+    Mutant("metrics-rate-unsorted", ME, "times = np.sort(np.asarray(times, dtype=float))",
+           "times = np.asarray(times, dtype=float)", "rate over unsorted times"),
+    Mutant("metrics-headway-unsorted", ME, 'passes.sort_values("time", kind="stable").groupby',
+           "passes.groupby", "headways of unsorted passes"),
+    Mutant("metrics-headway-skip", ME, "for i in range(1, len(g)):", "for i in range(2, len(g)):",
+           "first headway of each station dropped"),
+    Mutant("metrics-dwell-first", ME, '.drop_duplicates(["station", "train"], keep="last")',
+           '.drop_duplicates(["station", "train"], keep="first")',
+           "dwell is the shortest stop, not the longest"),
+    Mutant("metrics-convoy-first-max", ME, '.groupby("convoy")["time"]\n            .min()',
+           '.groupby("convoy")["time"]\n            .max()', "convoy rate over the last train"),
+]
+# fmt: on
+
+
+# --- running ----------------------------------------------------------------------------------
+def apply(mutant: Mutant, tree: Path) -> str | None:
+    """Apply ``mutant`` in ``tree``; an error message if its snippet is not there exactly once."""
+    path = tree / mutant.file
+    if not path.is_file():
+        return f"mutant {mutant.id}: file not found: {mutant.file}"
+    text = path.read_text()
+    count = text.count(mutant.original)
+    if count == 0:
+        return f"mutant {mutant.id}: snippet not found in {mutant.file}"
+    if count > 1:
+        return f"mutant {mutant.id}: snippet occurs {count} times in {mutant.file} (must be once)"
+    path.write_text(text.replace(mutant.original, mutant.replacement))
+    return None
+
+
+def check_snippets(mutants) -> list[str]:
+    """Errors for mutants whose snippet is not exactly once in the current code."""
+    errors = []
+    for m in mutants:
+        path = ROOT / m.file
+        count = path.read_text().count(m.original) if path.is_file() else 0
+        if count != 1:
+            errors.append(
+                f"mutant {m.id}: snippet not found in {m.file}"
+                if count == 0
+                else f"mutant {m.id}: snippet occurs {count} times in {m.file} (must be once)"
+            )
+    return errors
+
+
+def fresh_copy() -> Path:
+    tmp = Path(tempfile.mkdtemp(prefix="mutation-"))
+    tree = tmp / "repo"
+    shutil.copytree(ROOT, tree, ignore=IGNORE, symlinks=True)
+    return tree
+
+
+def run_tests(tree: Path, test_files: list[str], timeout_s: float) -> tuple[str, float, str]:
+    """Run pytest in ``tree``: ('pass' | 'fail' | 'timeout', seconds, output tail)."""
+    files = []
+    for pattern in test_files:
+        found = sorted(glob.glob(str(tree / pattern)))
+        files += [str(Path(f).relative_to(tree)) for f in found if f not in files]
+    env = dict(os.environ)
+    env["PYTHONPATH"] = str(tree) + (
+        os.pathsep + env["PYTHONPATH"] if env.get("PYTHONPATH") else ""
+    )
+    env["PYTHONDONTWRITEBYTECODE"] = "1"
+    cmd = [sys.executable, "-m", "pytest", *PYTEST_ARGS, *files]
+    t0 = time.perf_counter()
+    proc = subprocess.Popen(
+        cmd,
+        cwd=tree,
+        env=env,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+        start_new_session=True,  # its own process group: a timeout kills SUMO children too
+    )
+    try:
+        out, _ = proc.communicate(timeout=timeout_s)
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        out, _ = proc.communicate()
+        return "timeout", time.perf_counter() - t0, out[-2000:]
+    status = "pass" if proc.returncode == 0 else "fail"
+    return status, time.perf_counter() - t0, out[-2000:]
+
+
+def run_mutant(mutant: Mutant, timeout_s: float) -> dict:
+    t0 = time.perf_counter()
+    tree = fresh_copy()
+    try:
+        error = apply(mutant, tree)
+        if error:
+            return _result(mutant, "error", time.perf_counter() - t0, error)
+        outcome, _, tail = run_tests(tree, mutant.test_files(), timeout_s)
+        status = {"pass": "survived", "fail": "killed", "timeout": "timeout"}[outcome]
+        return _result(
+            mutant, status, time.perf_counter() - t0, tail if status == "survived" else ""
+        )
+    finally:
+        shutil.rmtree(tree.parent, ignore_errors=True)
+
+
+def _result(m: Mutant, status: str, seconds: float, detail: str) -> dict:
+    return {
+        "id": m.id,
+        "file": m.file,
+        "status": status,
+        "seconds": round(seconds, 2),
+        "breaks": m.breaks,
+        "equivalent": m.equivalent,
+        "detail": detail,
+    }
+
+
+def baseline(mutants, timeout_s: float) -> None:
+    """The unmutated copy must import from itself and pass every chosen test file."""
+    tree = fresh_copy()
+    try:
+        env = dict(os.environ, PYTHONPATH=str(tree))
+        where = subprocess.run(
+            [sys.executable, "-c", "import vc_traci, analysis; print(vc_traci.__file__)"],
+            cwd=tree,
+            env=env,
+            capture_output=True,
+            text=True,
+        ).stdout.strip()
+        if not where.startswith(str(tree)):
+            sys.exit(f"baseline: the copy imports vc_traci from {where!r}, not from {tree}")
+        files = sorted({f for m in mutants for f in m.test_files()}, key=_test_order)
+        outcome, seconds, tail = run_tests(tree, files, timeout_s * 2)
+        if outcome != "pass":
+            sys.exit(
+                f"baseline: the unmutated code does not pass the chosen tests ({outcome}):\n{tail}"
+            )
+        print(f"baseline: {len(files)} test files pass on the unmutated copy in {seconds:.1f} s")
+    finally:
+        shutil.rmtree(tree.parent, ignore_errors=True)
+
+
+def _test_order(f: str) -> int:
+    order = UNIT + STANDALONE + SUMO + ["tests/test_compare.py"]
+    return order.index(f) if f in order else len(order)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    ap.add_argument("--only", nargs="+", metavar="ID", help="run only these mutants")
+    ap.add_argument("--jobs", type=int, default=2, help="mutants in parallel (default 2)")
+    ap.add_argument("--list", action="store_true", help="list the mutants and exit")
+    ap.add_argument("--json", metavar="FILE", help="write the results as JSON")
+    ap.add_argument("--timeout", type=float, default=DEFAULT_TIMEOUT_S, help="seconds per mutant")
+    ap.add_argument("--no-baseline", action="store_true", help="skip the baseline check")
+    args = ap.parse_args(argv)
+
+    ids = [m.id for m in MUTANTS]
+    dupes = {i for i in ids if ids.count(i) > 1}
+    if dupes:
+        sys.exit(f"duplicate mutant ids: {sorted(dupes)}")
+    mutants = MUTANTS
+    if args.only:
+        unknown = sorted(set(args.only) - set(ids))
+        if unknown:
+            sys.exit(f"unknown mutant ids: {unknown}")
+        mutants = [m for m in MUTANTS if m.id in args.only]
+    if args.list:
+        for m in mutants:
+            mark = "  [equivalent]" if m.equivalent else ""
+            print(f"{m.id:36} {m.file:30} {m.breaks}{mark}")
+        print(f"{len(mutants)} mutants")
+        for e in check_snippets(mutants):
+            print(e)
+        return 0
+
+    for e in check_snippets(mutants):
+        print(e)  # reported as 'error' below, never a crash
+    if not args.no_baseline:
+        baseline([m for m in mutants if not check_snippets([m])] or mutants, args.timeout)
+    t0 = time.perf_counter()
+    results: list[dict] = []
+    with ThreadPoolExecutor(max_workers=max(args.jobs, 1)) as pool:
+        futures = [pool.submit(run_mutant, m, args.timeout) for m in mutants]
+        for fut in futures:
+            r = fut.result()
+            results.append(r)
+            print(f"  {r['id']:36} {r['status']:9} {r['seconds']:7.1f} s", flush=True)
+    wall = time.perf_counter() - t0
+
+    print(f"\n{'id':36} {'file':30} {'status':9} {'seconds':>8}")
+    for r in results:
+        mark = " (equivalent)" if r["equivalent"] else ""
+        print(f"{r['id']:36} {r['file']:30} {r['status']:9} {r['seconds']:8.1f}{mark}")
+    counts = {
+        s: sum(r["status"] == s for r in results)
+        for s in ("killed", "timeout", "survived", "error")
+    }
+    dead = counts["killed"] + counts["timeout"]
+    rate = dead / len(results) if results else 0.0
+    print(
+        f"\n{len(results)} mutants: {counts['killed']} killed, {counts['timeout']} timeout, "
+        f"{counts['survived']} survived, {counts['error']} error; kill rate {100 * rate:.1f} % "
+        f"(killed + timeout); {wall:.0f} s with {args.jobs} jobs"
+    )
+    for r in results:
+        if r["status"] == "survived":
+            why = f"equivalent: {r['equivalent']}" if r["equivalent"] else "NOT marked equivalent"
+            print(f"survivor {r['id']} ({r['file']}): {r['breaks']}; {why}")
+        elif r["status"] == "error":
+            print(f"error {r['id']}: {r['detail']}")
+    if args.json:
+        Path(args.json).write_text(
+            json.dumps(
+                {
+                    "mutants": len(results),
+                    "counts": counts,
+                    "kill_rate": rate,
+                    "wall_s": wall,
+                    "jobs": args.jobs,
+                    "results": results,
+                },
+                indent=2,
+            )  # fmt: skip
+        )
+    return (
+        0
+        if counts["error"] == 0
+        and all(r["status"] != "survived" or r["equivalent"] for r in results)
+        else 1
+    )
+
+
+if __name__ == "__main__":
+    sys.exit(main())
