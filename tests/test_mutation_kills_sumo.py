@@ -1,6 +1,7 @@
 """Real-SUMO checks of the plugin step, route geometry and recorder (see tools/mutation_check.py).
 
-A 3.4 km line with four speed limits (25, 12, 25, 8 m/s) and one 300 m platform. The leader is
+A 3 km line with five speed limits (25, 12, 25, 8, 25 m/s; the low ones 80 m long, so that
+the two followers are never in one of them together) and one 300 m platform. The leader is
 driven from the test loop (speed mode 0, so it ignores the limits): it waits 5 s, stops at the
 platform end, dwells 10 s, then runs at 25 m/s to the end of the line. The two followers run
 under the plugin; the second starts 150 m behind the first. Everything the plugin and the
@@ -19,8 +20,8 @@ from vc_traci.sumo.plugin import VirtualCouplingListener
 from vc_traci.sumo.recorder import RunRecorder
 
 DT = 0.1
-LIMITS = [25.0, 12.0, 25.0, 8.0]  # e1..e4
-LENGTHS = [1500.0, 500.0, 1000.0, 400.0]
+LIMITS = [25.0, 12.0, 25.0, 8.0, 25.0]  # e1..e5
+LENGTHS = [1500.0, 80.0, 1000.0, 80.0, 300.0]
 PLATFORM = (800.0, 1100.0)  # on e1
 FOLLOWER_MAX_SPEED = 20.0
 IDS = ["t.0", "t.1", "t.2"]
@@ -41,7 +42,7 @@ VTYPE = (
 ROUTES = f"""<routes>
   <vType id="lead" maxSpeed="30" {VTYPE}/>
   <vType id="metro" maxSpeed="{FOLLOWER_MAX_SPEED}" {VTYPE}/>
-  <route id="r" edges="e1 e2 e3 e4"/>
+  <route id="r" edges="e1 e2 e3 e4 e5"/>
   <vehicle id="t.0" type="lead" route="r" depart="0" departPos="520" departSpeed="0"/>
   <vehicle id="t.1" type="metro" route="r" depart="0" departPos="410" departSpeed="0"
            insertionChecks="none"/>
@@ -93,6 +94,7 @@ def run(line):
     scenario = load_scenario(line)
     api = connection.start(["-c", str(scenario.sumocfg), "--step-length", str(DT)])
     rec = {"pos": [], "speed": [], "time": [], "margin": np.inf, "overspeed": -np.inf}
+    rec["overspeed_error"] = 0.0
     rec["infeasible"] = 0
     try:
         vc = VirtualCouplingListener(api, scenario)
@@ -120,7 +122,10 @@ def run(line):
                 starts = np.array([s for s, _ in limits])
                 values = np.array([v for _, v in limits])
                 limit = values[np.searchsorted(starts, vc.position[f], side="right") - 1]
-                rec["overspeed"] = max(rec["overspeed"], float((vc.speed[f] - limit).max()))
+                over = vc.speed[f] - limit
+                rec["overspeed"] = max(rec["overspeed"], float(over.max()))
+                err = float(np.abs(vc.overspeed_mps() - over).max())
+                rec["overspeed_error"] = max(rec["overspeed_error"], err)
                 rec["infeasible"] += int(np.count_nonzero(~vc.last_output.feasible))
             if "t.0" in vc.row_of:  # drive the leader
                 x, v = vc.position[vc.row_of["t.0"]], vc.speed[vc.row_of["t.0"]]
@@ -173,8 +178,11 @@ def test_recorder_min_margin_is_over_every_follower_and_step(run):
     assert np.isfinite(run["margin"])
 
 
-def test_recorder_max_overspeed_is_measured(run):
+def test_overspeed_is_measured_against_the_track_limit(run):
+    # Per step and follower (against the limit at its front), and its max in the recorder.
+    assert run["overspeed_error"] <= 1e-9
     assert run["recorder"].max_overspeed == pytest.approx(run["overspeed"], abs=1e-9)
+    assert run["overspeed"] > -1e-3  # some follower runs at a track limit
 
 
 def test_infeasible_steps_are_counted(run):

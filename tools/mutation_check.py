@@ -64,7 +64,12 @@ SUMO = [
 CONTROL = UNIT + STANDALONE + ["tests/test_sumo_equivalence.py"]
 CHANNEL = UNIT + STANDALONE
 PLUGIN = ["tests/test_mutation_kills_units.py", *SUMO]
-METRICS = ["tests/test_metrics.py", "tests/test_mutation_kills_sumo.py", "tests/test_sumo_run.py"]
+METRICS = [
+    "tests/test_metrics.py",
+    "tests/test_mutation_kills_units.py",
+    "tests/test_mutation_kills_sumo.py",
+    "tests/test_sumo_run.py",
+]
 STOPPING = ["tests/test_mutation_kills_units.py", "tests/test_compare.py"]
 
 TESTS_FOR_FILE = {
@@ -210,7 +215,12 @@ MUTANTS = [
            "upper = np.minimum(force_max_n, ub_rbd_n)", "exact QP ignores (21)"),
     Mutant("qp-exact-no-box", QP,
            "upper = np.minimum(np.minimum(force_max_n, ub_rbd_n), ub_standstill_n)",
-           "upper = np.minimum(ub_rbd_n, ub_standstill_n)", "exact QP ignores M T"),
+           "upper = np.minimum(ub_rbd_n, ub_standstill_n)", "exact QP ignores M T",
+           equivalent="the only caller (FollowerController.step) saturates u_ref to "
+           "[-M B, M T] by (13) with the same box it passes to the QP (the documented "
+           "precondition of ExactQP.solve), so min(u_ref, M T, ub) = min(u_ref, ub); the "
+           "feasibility flag min(M T, ub) >= -M B equals ub >= -M B since M T > -M B; NaN "
+           "data gives NaN either way and the fallback -M B"),
     Mutant("qp-exact-no-fallback", QP, "if not feasible.all():\n            force = np.where(",
            "if False:\n            force = np.where(", "exact QP skips the infeasible fallback"),
     Mutant("qp-osqp-no-fallback", QP,
