@@ -101,7 +101,7 @@ class Mutant:
     tests: tuple[str, ...] | None = None  # overrides TESTS_FOR_FILE
 
     def test_files(self) -> list[str]:
-        return list(self.tests) if self.tests else TESTS_FOR_FILE[self.file]
+        return list(self.tests) if self.tests else TESTS_FOR_FILE.get(self.file, UNIT)
 
 
 SP, BA, DB, QP = (
