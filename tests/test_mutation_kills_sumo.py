@@ -96,6 +96,7 @@ def run(line):
     rec = {"pos": [], "speed": [], "time": [], "margin": np.inf, "overspeed": -np.inf}
     rec["overspeed_error"] = 0.0
     rec["infeasible"] = 0
+    listener_id = None
     try:
         vc = VirtualCouplingListener(api, scenario)
         listener_id = api.addStepListener(vc)
@@ -144,7 +145,8 @@ def run(line):
         rec["left"] = api.simulation.getMinExpectedNumber() == 0
         recorder.finish()
     finally:
-        api.removeStepListener(listener_id)
+        if listener_id is not None:
+            api.removeStepListener(listener_id)
         api.close()
     rec["limits"] = limits
     rec["vc"], rec["recorder"] = vc, recorder
