@@ -92,7 +92,9 @@ def line(tmp_path_factory):
 @pytest.fixture(scope="module")
 def run(line):
     scenario = load_scenario(line)
-    api = connection.start(["-c", str(scenario.sumocfg), "--step-length", str(DT)])
+    api = connection.start(
+        ["-c", str(scenario.sumocfg), "--step-length", str(DT), "--time-to-teleport", "-1"]
+    )
     rec = {"pos": [], "speed": [], "time": [], "margin": np.inf, "overspeed": -np.inf}
     rec["overspeed_error"] = 0.0
     rec["infeasible"] = 0
