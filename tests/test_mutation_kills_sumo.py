@@ -158,10 +158,14 @@ def run(line):
 
 
 def test_route_keeps_every_speed_limit_change(run):
-    starts = [s for s, _ in run["limits"]]
-    assert [v for _, v in run["limits"]] == pytest.approx(LIMITS)
-    # Edge starts along the route (junction internal lanes add a few metres at most).
-    np.testing.assert_allclose(starts, np.cumsum([0.0] + LENGTHS[:-1]), atol=5.0)
+    # Every edge's limit holds from its start (junction internal lanes, which have limits of
+    # their own, add a few metres at most before it).
+    starts = np.array([s for s, _ in run["limits"]])
+    values = np.array([v for _, v in run["limits"]])
+    edge_starts = np.cumsum([0.0] + LENGTHS[:-1])
+    at = [values[np.searchsorted(starts, x + 5.0, side="right") - 1] for x in edge_starts]
+    assert at == pytest.approx(LIMITS)
+    assert len(run["limits"]) >= len(LIMITS)
 
 
 def test_followers_obey_track_and_vtype_limits(run):

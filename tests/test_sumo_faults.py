@@ -118,3 +118,88 @@ def test_fault_scenarios_are_what_they_say(tmp_path):
     assert 'id="metro_hard"' in text and 'emergencyDecel="3.0"' in text
     d = write_fault_scenario(METRO, tmp_path / "dwell", "long_dwell")
     assert 'duration="400.0"' in (d / "metro.rou.xml").read_text()
+
+
+def test_route_file_not_sorted_by_depart_is_refused(metro_copy, capsys):
+    """SUMO silently ignores a vehicle of a route file that departs before one above it; a
+    convoy member must not be ignored (before: a run 'controlling' no follower, exit 0)."""
+    rou = metro_copy / "metro.rou.xml"
+    text = rou.read_text()
+    text = text.replace(
+        'id="c00.1" type="metro" route="line" depart="0"',
+        'id="c00.1" type="metro" route="line" depart="0"',
+        1,
+    )
+    # Move convoy c00's last train after convoy c01 (which departs later).
+    import re
+
+    block = re.search(r'    <vehicle id="c00\.2".*?</vehicle>\n', text, re.S).group(0)
+    text = text.replace(block, "")
+    anchor = re.search(r'    <vehicle id="c01\.2".*?</vehicle>\n', text, re.S).group(0)
+    text = text.replace(anchor, anchor + block)
+    rou.write_text(text)
+    from vc_traci.cli import main
+
+    assert main(["run", str(metro_copy), "--no-progress", "--out", str(metro_copy / "o")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "c00.2" in err[0] and "sorted" in err[0], err
+
+
+def test_run_disables_every_teleport_option(tmp_path, metro_copy):
+    from vc_traci.sumo.plugin import TELEPORT_OPTIONS
+    from vc_traci.sumo.runner import sumo_args
+
+    args = sumo_args(load_scenario(METRO), tmp_path)
+    for option in TELEPORT_OPTIONS:
+        assert args[args.index(f"--{option}") + 1] == "-1"
+    # A sumocfg that enables a teleport option still runs: the command line overrides it.
+    cfg = metro_copy / "metro.sumocfg"
+    cfg.write_text(
+        cfg.read_text().replace(
+            "<processing>",
+            '<processing><time-to-teleport.railsignal-deadlock value="100"/>'
+            '<time-to-teleport value="300"/>',
+        )
+    )
+    scenario = load_scenario(metro_copy)
+    from dataclasses import replace
+
+    run_scenario(replace(scenario, end_s=60.0), tmp_path / "out", progress=False)
+    assert (tmp_path / "out" / "summary.json").exists()
+
+
+def test_recorder_counts_overlaps_itself(straight_scenario, tmp_path):
+    """SUMO misses an overlap across an edge boundary; the recorder counts every true gap < 0.
+    Here the leader stops dead at line speed (far beyond EB): the followers cannot avoid it."""
+    from vc_traci.sumo.recorder import RunRecorder
+
+    scenario = load_scenario(straight_scenario)
+    api = connection.start(
+        [
+            "-c",
+            str(scenario.sumocfg),
+            "--step-length",
+            "0.1",
+            "--no-warnings",
+            "true",
+            "--time-to-teleport",
+            "-1",
+            "--collision.action",
+            "warn",
+        ]
+    )
+    try:
+        vc = VirtualCouplingListener(api, scenario)
+        listener_id = api.addStepListener(vc)
+        recorder = RunRecorder(vc, 1.0)
+        api.vehicle.setSpeedMode("t.0", 0)
+        for _ in range(3000):
+            api.simulationStep()
+            recorder.update()
+            v0 = vc.speed[vc.row_of["t.0"]]
+            api.vehicle.setSpeed("t.0", 0.0 if vc.time_s > 60.0 else min(v0 + 0.08, 20.0))
+    finally:
+        api.removeStepListener(listener_id)
+        api.close()
+    assert recorder.overlaps >= 1
+    assert recorder.min_margin < 0

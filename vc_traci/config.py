@@ -441,6 +441,32 @@ def read_vehicles(files: dict[str, list[Path]], roots=None) -> dict[str, Vehicle
     return vehicles
 
 
+def check_sorted_departs(files: dict[str, list[Path]], members: set[str], source: str) -> None:
+    """SUMO reads route files incrementally and *ignores* a vehicle that departs before one
+    above it ("Route file should be sorted by departure time"): a convoy member must not be one.
+    """
+    for path in files["route-files"]:
+        latest, latest_id = -math.inf, None
+        for elem in _parse_xml(path, "route-files", str(path), ("routes",)):
+            if elem.tag not in ("vehicle", "trip", "flow"):
+                continue
+            depart = parse_time(elem.get("begin" if elem.tag == "flow" else "depart", "0"))
+            if depart is None:
+                continue
+            vid = elem.get("id")
+            if depart < latest and (
+                vid in members or any(m.startswith(f"{vid}.") for m in members)
+            ):
+                raise ConfigError(
+                    f"vehicle[{vid!r}]",
+                    f"departs at {depart:g} s after {latest_id!r} departing at {latest:g} s: SUMO "
+                    "ignores vehicles of a route file not sorted by departure time; sort it",
+                    str(path),
+                )
+            if depart > latest:
+                latest, latest_id = depart, vid
+
+
 def _check_members(
     convoys: list[tuple[str, ...]],
     vehicles: dict[str, VehicleInfo],
@@ -843,6 +869,7 @@ def load_scenario(path: str | Path) -> Scenario:
         raise ConfigError("convoys", "missing: which trains form which convoy", src)
     convoys = _convoys(data["convoys"], vehicles, src)
     _check_members(convoys, vehicles, vtypes, distributions, src)
+    check_sorted_departs(files, {t for c in convoys for t in c}, src)
     for i, c in enumerate(convoys):
         for j in range(1, len(c)):
             check = [trains.get(vehicles[t].vtype, train) for t in (c[j], c[j - 1])]

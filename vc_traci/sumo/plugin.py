@@ -46,6 +46,7 @@ SPEED_MODE_COMMANDED = (
 )
 VIRTUAL_STOP_MARGIN_M = 1.0  # virtual stopped predecessor: rear d0 + this beyond route end
 SPEED_CURVE_FRACTION = 0.9  # braking curves to lower limits at 0.9 SB: slack for the step
+ENTRY_TOLERANCE_M = 1e-6  # rounding of departPos sums (fronts d0 apart)
 # SUMO options that would let SUMO teleport a waiting train (a positive value enables them).
 TELEPORT_OPTIONS = (
     "time-to-teleport",
@@ -55,7 +56,7 @@ TELEPORT_OPTIONS = (
 )
 
 
-def _check_no_teleports(api) -> None:
+def _check_no_teleports(api, source: str | None = None) -> None:
     """Followers under control must never be teleported: SUMO teleports a train that waits
     longer than time-to-teleport (300 s by default), e.g. one standing behind a predecessor
     with a long dwell, and would put it ahead of its predecessor."""
@@ -69,7 +70,7 @@ def _check_no_teleports(api) -> None:
                 option,
                 f"is {value:g} s: SUMO would teleport a VC follower that waits that long behind "
                 f"its predecessor; start SUMO with --{option} -1 (vc_traci run does)",
-                "SUMO options",
+                source,
             )
 
 
@@ -107,7 +108,7 @@ class VirtualCouplingListener(StepListener):
             self._c.VAR_LANEPOSITION,
         ]
         if control:
-            _check_no_teleports(api)
+            _check_no_teleports(api, str(scenario.sumocfg))
         self.predecessor_of = scenario.predecessor
         # A predecessor that has left the network: its last state (position, speed, time).
         self.gone: dict[str, tuple[float, float, float]] = {}
@@ -145,9 +146,14 @@ class VirtualCouplingListener(StepListener):
         api = self.api
         api.vehicle.subscribe(vid, self._vars)
         self.ids.append(vid)
-        self.base_m[vid] = api.vehicle.getLanePosition(vid)
-        self.max_speed[vid] = api.vehicle.getMaxSpeed(vid)
         self.route_info[vid] = self.geometry.route(tuple(api.vehicle.getRoute(vid)))
+        # Route coordinate at departure (the odometer starts at 0 there): the start of the
+        # departure edge along the route (departEdge may be a later one) + the lane position.
+        index = api.vehicle.getRouteIndex(vid)
+        starts = self.route_info[vid]["index_start"]
+        edge_start = starts[index] if 0 <= index < len(starts) else 0.0
+        self.base_m[vid] = edge_start + api.vehicle.getLanePosition(vid)
+        self.max_speed[vid] = api.vehicle.getMaxSpeed(vid)
         vtype = api.vehicle.getTypeID(vid)
         self.train_of[vid] = self.scenario.train_for(vtype)
         if self.control and vid in self.predecessor_of:
@@ -160,6 +166,7 @@ class VirtualCouplingListener(StepListener):
                     f"{expected} m but SUMO's vehicle {vid!r} (vType {vtype!r}) is {length} m long",
                     str(self.scenario.config_file),
                 )
+            self._check_entry(vid)
             # Speed mode 0: SUMO applies the commanded speed exactly; its stops would override
             # setSpeed (it brakes a train flagged at a stop), so the controller owns dwelling.
             api.vehicle.setSpeedMode(vid, SPEED_MODE_COMMANDED)
@@ -231,6 +238,40 @@ class VirtualCouplingListener(StepListener):
         if self.control and self.scenario.station_policy == "sequential":
             self._rebuild_stops()
         self.membership_version += 1
+
+    def _check_entry(self, vid: str) -> None:
+        """A follower must enter the network behind its predecessor with the RBD (5) holding:
+        the controller keeps a safe state safe, it cannot make an unsafe entry safe."""
+        pred = self.predecessor_of[vid]
+        if pred not in self.base_m or pred in self.gone:
+            return  # not on the network (yet, or any more): nothing to be ahead of
+        api = self.api
+        follower, predecessor = self.train_of[vid], self._train_of_id(pred)
+        v, v_p = api.vehicle.getSpeed(vid), api.vehicle.getSpeed(pred)
+        gap = float(
+            spacing.gap(
+                self.base_m[pred] + api.vehicle.getDistance(pred),
+                self.base_m[vid],
+                predecessor.length_m,
+            )
+        )
+        safe = float(
+            spacing.safe_gap(
+                v,
+                v_p,
+                follower.service_brake,
+                predecessor.emergency_brake,
+                self.scenario.controller.d0_m,
+            )
+        )
+        if gap < safe - ENTRY_TOLERANCE_M:
+            raise ConfigError(
+                f"vehicle[{vid!r}]",
+                f"follower enters the network {gap:.2f} m behind its predecessor {pred!r} at "
+                f"{v:.2f} m/s, below the safe gap {safe:.2f} m (5): depart it further back, "
+                'at rest (departSpeed="0"), or later',
+                self.scenario.vehicles[vid].source if vid in self.scenario.vehicles else None,
+            )
 
     def _train_of_id(self, vid: str) -> train.TrainParams:
         """Physics of a vehicle, also before it departed (from the route files' vType)."""

@@ -43,6 +43,8 @@ class RunRecorder:
         self.stops: list[tuple] = []  # station, train, arrival, departure
         self.passes: list[tuple] = []  # station, train, time
         self.min_margin = np.inf
+        self.overlaps = 0  # times a follower's true gap became negative
+        self._overlapping: set[str] = set()
         self.max_overspeed = -np.inf
         self._version = -1
         self._state: dict[str, list] = {}  # vid -> [next station index, dwelling since]
@@ -92,7 +94,10 @@ class RunRecorder:
         if vc.control and vc.followers:
             margins = vc.rbd_margins()
             if margins.size and not np.isnan(margins).all():
-                self.min_margin = min(self.min_margin, float(np.nanmin(margins)))
+                low = float(np.nanmin(margins))
+                self.min_margin = min(self.min_margin, low)
+                if low < -vc.scenario.controller.d0_m or self._overlapping:
+                    self._count_overlaps()
             overspeed = vc.overspeed_mps()
             if overspeed.size and not np.isnan(overspeed).all():
                 self.max_overspeed = max(self.max_overspeed, float(np.nanmax(overspeed)))
@@ -102,6 +107,15 @@ class RunRecorder:
         if self.step_index % self.every_steps == 0 and n:
             self._sample(t)
         self.step_index += 1
+
+    def _count_overlaps(self) -> None:
+        """A follower's front inside its predecessor (true gap (4) < 0) is a collision, whether
+        or not SUMO reports one (SUMO misses overlaps across an edge boundary)."""
+        vc = self.vc
+        real, gap, _ = vc.true_spacing()
+        now = {vc.followers[j] for j, g in zip(real.tolist(), gap.tolist(), strict=True) if g < 0}
+        self.overlaps += len(now - self._overlapping)
+        self._overlapping = now
 
     def _stations(self, t: float, n: int) -> None:
         vc = self.vc

@@ -27,22 +27,23 @@ class RouteGeometry:
                 )
             )
 
-    def _via_length(self, lane: str, next_edge: str) -> float:
-        """Length of the internal junction lanes from ``lane`` into ``next_edge`` [m]."""
+    def _via_lanes(self, lane: str, next_edge: str) -> list[tuple[float, float]]:
+        """(length [m], speed limit [m/s]) of the internal junction lanes from ``lane`` into
+        ``next_edge``: a curve inside a junction may have a lower limit than both edges."""
         lanes = self.api.lane
         for link in lanes.getLinks(lane):
             succ, via = link[0], link[4]
             if lanes.getEdgeID(succ) != next_edge:
                 continue
-            total, current = 0.0, via
+            out, current = [], via
             for _ in range(16):  # internal lanes chain at most a few times
                 if not current.startswith(":"):
                     break
-                total += lanes.getLength(current)
+                out.append((lanes.getLength(current), lanes.getMaxSpeed(current)))
                 nxt = lanes.getLinks(current)
                 current = nxt[0][0] if nxt else ""
-            return total
-        return 0.0
+            return out
+        return []
 
     def station_positions(self) -> dict[str, float]:
         """Station id -> platform end coordinate on the first route seen that serves it [m]."""
@@ -53,27 +54,41 @@ class RouteGeometry:
         return positions
 
     def route(self, edges: tuple[str, ...]) -> dict:
-        """{'edge_start': {edge: s}, 'end': s_end, 'stations': [(id, s_start, s_end)],
+        """{'edge_start': {edge: s}, 'index_start': [s of the i-th edge], 'end': s_end,
+        'stations': [(id, s_start, s_end)],
         'limits': [(s, speed limit [m/s]) where the limit changes]}."""
         if edges in self._cache:
             return self._cache[edges]
         starts: dict[str, float] = {}
         s = 0.0
         limits: list[tuple[float, float]] = []  # (start coordinate, speed limit) changes
+
+        def limit_from(start: float, limit: float) -> None:
+            if not limits or limits[-1][1] != limit:
+                limits.append((start, limit))
+
+        index_starts: list[float] = []  # start of the i-th edge of the route
         for i, edge in enumerate(edges):
             starts.setdefault(edge, s)
+            index_starts.append(s)
             lane = f"{edge}_0"
-            limit = self.api.lane.getMaxSpeed(lane)
-            if not limits or limits[-1][1] != limit:
-                limits.append((s, limit))
+            limit_from(s, self.api.lane.getMaxSpeed(lane))
             s += self.api.lane.getLength(lane)
             if i + 1 < len(edges):
-                s += self._via_length(lane, edges[i + 1])
+                for length, limit in self._via_lanes(lane, edges[i + 1]):
+                    limit_from(s, limit)
+                    s += length
         stations = sorted(
             ((sid, starts[e] + a, starts[e] + b) for sid, e, a, b in self.stops if e in starts),
             key=lambda x: x[2],
         )
-        info = {"edge_start": starts, "end": s, "stations": stations, "limits": limits}
+        info = {
+            "edge_start": starts,
+            "index_start": index_starts,
+            "end": s,
+            "stations": stations,
+            "limits": limits,
+        }
         self._cache[edges] = info
         return info
 

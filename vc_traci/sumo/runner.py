@@ -16,7 +16,7 @@ from analysis import metrics
 from .. import atomic
 from ..config import Scenario
 from . import connection
-from .plugin import VirtualCouplingListener
+from .plugin import TELEPORT_OPTIONS, VirtualCouplingListener
 from .recorder import RunRecorder
 
 
@@ -47,10 +47,11 @@ def sumo_args(scenario: Scenario, sumo_dir: Path, extra: list[str] | None = None
     if scenario.end_s is not None:
         args += ["--end", repr(scenario.end_s)]
     extra = list(extra or [])
-    if "--time-to-teleport" not in extra:
-        # VC followers must never be teleported (a follower waiting behind a long dwell would
-        # be put ahead of its predecessor); the listener refuses to run otherwise.
-        args += ["--time-to-teleport", "-1"]
+    for option in TELEPORT_OPTIONS:
+        if f"--{option}" not in extra:
+            # VC followers must never be teleported (a follower waiting behind a long dwell
+            # would be put ahead of its predecessor); the listener refuses to run otherwise.
+            args += [f"--{option}", "-1"]
     return args + extra
 
 
@@ -156,6 +157,7 @@ def run_scenario(
         if vc and recorder.min_margin < float("inf")
         else None,
         "collisions": count_collisions(sumo_dir / "collisions.xml"),
+        "true_gap_overlaps": recorder.overlaps if vc else None,
         "max_follower_overspeed_mps": recorder.max_overspeed
         if vc and recorder.max_overspeed > -float("inf")
         else None,
@@ -207,7 +209,8 @@ def format_summary(summary: dict) -> str:
     m = summary["min_rbd_margin_m"]
     lines.append(
         f"mode {summary['mode']}: followers {summary['followers']}, min RBD margin "
-        f"{'-' if m is None else f'{m:.3f} m'}, collisions {summary['collisions']}, infeasible "
+        f"{'-' if m is None else f'{m:.3f} m'}, collisions {summary['collisions']} "
+        f"(follower overlaps {summary['true_gap_overlaps']}), infeasible "
         f"steps {summary['infeasible_steps']}, follower steps braking beyond SB "
         f"{summary['follower_eb_steps'] if summary['follower_eb_steps'] is not None else '-'}, "
         f"SUMO emergency-braking warnings {summary['sumo_emergency_braking_warnings']}, "
