@@ -66,3 +66,26 @@ def test_from_mapping_names_file_and_unknown_key():
         TrainParams.from_mapping({"mass": 1.0}, source="vc.toml", prefix="trains.")
     with pytest.raises(ConfigError, match=r"vc\.toml: trains\.length_m: must be > 0"):
         TrainParams.from_mapping({"length_m": -3}, source="vc.toml", prefix="trains.")
+
+
+@pytest.mark.parametrize(
+    "field, value",
+    [("mass_kg", 1e-300), ("mass_kg", 383.0e9), ("length_m", 1e6), ("service_brake", 1e5)],
+)
+def test_implausible_train_parameters_are_refused(field, value):
+    """A unit slip or an exponent typo is refused with the field's name, not simulated."""
+    from vc_traci.errors import ConfigError
+
+    with pytest.raises(ConfigError) as err:
+        TrainParams(**{field: value, "max_brake": 2.0})
+    assert err.value.field == field
+
+
+@pytest.mark.parametrize("field, value", [("d0_m", 1e11), ("eps_c_s", 1e-300)])
+def test_implausible_controller_parameters_are_refused(field, value):
+    from vc_traci.controller import ControllerParams
+    from vc_traci.errors import ConfigError
+
+    with pytest.raises(ConfigError) as err:
+        ControllerParams(**{field: value})
+    assert err.value.field == field

@@ -20,6 +20,10 @@ INFEASIBLE_BRAKING = ("full", "emergency", "slack")
 FORMULATIONS = ("paper", "discrete")
 
 
+# Sane ranges (SI): a standstill margin of km or a convergence time of microseconds is a typo.
+PLAUSIBLE = {"d0_m": (1e-3, 1000.0), "eps_c_s": (1e-2, 1e4), "tau_max_s": (1e-4, 1e4)}
+
+
 @dataclass(frozen=True)
 class ControllerParams:
     """Controller parameters (paper, Section IV defaults).
@@ -49,6 +53,10 @@ class ControllerParams:
                 raise ConfigError(name, f"must be a number, got {value!r}")
             if not (math.isfinite(value) and value > 0):
                 raise ConfigError(name, f"must be a finite number > 0, got {value!r}")
+        for name, (lo, hi) in PLAUSIBLE.items():
+            value = getattr(self, name)
+            if not lo <= value <= hi:
+                raise ConfigError(name, f"{value!r} is outside {lo:g}..{hi:g}")
         if self.formulation not in FORMULATIONS:
             raise ConfigError(
                 "formulation", f"must be one of {FORMULATIONS}, got {self.formulation!r}"

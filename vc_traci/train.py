@@ -14,6 +14,20 @@ import numpy as np
 
 from .errors import ConfigError
 
+# Ranges a rail vehicle's parameters lie in (SI): wider than any train, narrow enough to catch
+# a unit slip (tonnes for kg) or a typo of exponents before it reaches the numerics.
+PLAUSIBLE = {
+    "mass_kg": (1e3, 1e8),
+    "length_m": (1.0, 5000.0),
+    "service_brake": (1e-3, 20.0),
+    "emergency_brake": (1e-3, 20.0),
+    "max_brake": (1e-3, 20.0),
+    "max_traction": (1e-3, 20.0),
+    "davis_c0": (0.0, 10.0),
+    "davis_c1": (0.0, 10.0),
+    "davis_c2": (0.0, 10.0),
+}
+
 
 @dataclass(frozen=True)
 class TrainParams:
@@ -45,6 +59,10 @@ class TrainParams:
         for name in ("max_brake", "max_traction"):
             if getattr(self, name) <= 0:
                 raise ConfigError(name, f"must be > 0, got {getattr(self, name)!r}")
+        for name, (lo, hi) in PLAUSIBLE.items():
+            value = getattr(self, name)
+            if not lo <= value <= hi:
+                raise ConfigError(name, f"{value!r} is not a train's (plausible: {lo:g}..{hi:g})")
         for name in ("davis_c0", "davis_c1", "davis_c2"):
             if getattr(self, name) < 0:
                 raise ConfigError(name, f"must be >= 0, got {getattr(self, name)!r}")
