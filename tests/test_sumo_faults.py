@@ -98,7 +98,7 @@ def test_follower_runs_off_the_end_behind_its_predecessor(straight_scenario, tmp
     assert s["max_follower_decel_mps2"] <= 1.5 + 1e-6
     traj = result.recorder.trajectory()
     last = traj.groupby("train").speed.last()
-    assert (last > 20.0).all(), last  # every train left the track at speed
+    assert (last >= 29.9).all(), last  # every train left at line speed (30 m/s), unbraked
     assert s["sim_s"] < 400.0  # ... and the run ended when they had all left
 
 
@@ -203,3 +203,30 @@ def test_recorder_counts_overlaps_itself(straight_scenario, tmp_path):
         api.close()
     assert recorder.overlaps >= 1
     assert recorder.min_margin < 0
+
+
+def test_followers_leave_when_their_predecessor_arrives_at_rest(straight_scenario, tmp_path):
+    """A leader arriving at rest mid-route (arrivalPos, arrivalSpeed 0): the followers, whose
+    route goes on, do not wait behind a phantom for ever; they run to their route's end."""
+    d = tmp_path / "straight"
+    shutil.copytree(straight_scenario, d)
+    rou = (d / "straight.rou.xml").read_text()
+    rou = rou.replace(
+        'id="t.0" type="metro" route="r" depart="0"',
+        'id="t.0" type="metro" route="r" depart="0" arrivalPos="3000" arrivalSpeed="0"',
+    )
+    (d / "straight.rou.xml").write_text(rou)
+    toml = (
+        (d / "vc.toml")
+        .read_text()
+        .replace("[controller]\n", '[controller]\nformulation = "discrete"\n')
+    )
+    (d / "vc.toml").write_text(toml)
+    out = tmp_path / "out"
+    result = run_scenario(load_scenario(d), out, progress=False)
+    s = result.summary
+    assert s["collisions"] == 0 and s["true_gap_overlaps"] == 0
+    traj = result.recorder.trajectory()
+    assert traj[traj.train == "t.0"].position.max() < 3100.0  # the leader left at 3 km
+    assert traj[traj.train == "t.2"].position.max() > 5800.0  # the last follower ran to 6 km
+    assert s["sim_s"] < 400.0  # ... and every train left before the configured end

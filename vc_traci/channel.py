@@ -281,8 +281,9 @@ class T2TChannel:
     def receive(self, t_s: float) -> Received:
         """Deliver every packet due by ``t_s``; each follower keeps the freshest one."""
         held = self._held
-        if self._all_due and t_s + _TIME_EPS >= self._in_flight_until:
-            # The common case: nothing in flight and every link's packet of this step arrived.
+        if self._all_due:
+            # Every link's packet of this step arrived: it is the freshest there can be (a
+            # queued packet is older), so nothing else need be looked at.
             held[:] = self._current
             p, v, a, sent = held.copy()
             return Received(p, v, a, sent, np.zeros(self.n_links, dtype=bool))

@@ -257,13 +257,13 @@ class FollowerController:
         if p.infeasible_braking == "emergency":
             fallback = np.maximum(force_min, r - f.mass_kg * f.emergency_brake)
         else:
-            ref = np.nan_to_num(force_ref, nan=-np.inf)  # no data: brake
+            # No data (NaN) gives a NaN fallback, which _finite_force turns into braking.
             fallback = qp.slack_relaxed(
-                ref,
+                force_ref,
                 force_min,
                 force_max,
-                np.nan_to_num(ub_rbd, nan=-np.inf),
-                np.nan_to_num(ub_standstill, nan=-np.inf),
+                ub_rbd,
+                ub_standstill,
                 p.cost_weight,
                 p.slack_weight * p.cost_weight,
             )

@@ -23,8 +23,6 @@ import numpy as np
 from .errors import ConfigError
 
 BACKENDS = ("exact", "osqp")
-# A failed OSQP solve's iterate is admissible within this fraction of a follower's M B.
-OSQP_ADMISSIBLE_TOLERANCE = 1e-6
 _log = logging.getLogger(__name__)
 
 
@@ -169,12 +167,11 @@ class OsqpQP:
         force = x * mass_kg
         if result.info.status_val != self._osqp.SolverStatus.OSQP_SOLVED:
             # Never raise inside the control loop. The problem is separable, so a solver failure
-            # (e.g. the iteration limit) only concerns the followers whose iterate is not
-            # admissible: they are treated as infeasible (full braking); the others keep their
-            # iterate, clipped into their own bounds (it then satisfies (3), (18) and (21)).
+            # (e.g. the iteration limit) only concerns the followers whose iterate violates one
+            # of their own bounds (3), (18), (21): they are treated as infeasible (full
+            # braking); the others keep their iterate, which satisfies all of them.
             upper = np.minimum(np.minimum(force_max_n, ub_rbd_n), ub_standstill_n)
-            tol = OSQP_ADMISSIBLE_TOLERANCE * np.maximum(np.abs(force_min_n), 1.0)
-            ok = np.isfinite(force) & (force >= force_min_n - tol) & (force <= upper + tol)
+            ok = np.isfinite(force) & (force >= force_min_n) & (force <= upper)
             self.failed_solves += 1
             self.failed_followers += int(np.count_nonzero(feasible & ~ok))
             _log.warning(
@@ -184,7 +181,6 @@ class OsqpQP:
                 n,
             )
             feasible = feasible & ok
-            force = np.minimum(np.maximum(force, force_min_n), upper)
         force = np.where(feasible, force, force_min_n)
         return QPSolution(force, feasible)
 
