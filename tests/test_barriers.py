@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 
 from vc_traci import barriers
-from vc_traci.barriers import ClassK
+from vc_traci.control.barriers import ClassK
 from vc_traci.errors import ConfigError
 
 M, SB, EB = 383_000.0, 1.5, 1.8

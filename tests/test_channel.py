@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from vc_traci.channel import DelayEpisode, DelayEpisodes, T2TChannel
+from vc_traci.control.channel import DelayEpisode, DelayEpisodes, T2TChannel
 from vc_traci.errors import ConfigError
 
 DT = 0.02
@@ -100,7 +100,7 @@ def test_implausible_packets_are_lost_and_the_last_good_one_is_held():
 def test_delay_buffer_does_not_grow_with_tau():
     """tau = 1e7 s at dt = 0.02 would need 5e8 ring rows; the ring stays bounded and the
     (thinned) packets still arrive tau late, with their exact age."""
-    from vc_traci.channel import MAX_RING_ROWS
+    from vc_traci.control.channel import MAX_RING_ROWS
 
     ch = T2TChannel(2, DT, DelayEpisodes([DelayEpisode(0, 0.0, 1e7, 2e7)]))
     assert ch.capacity <= MAX_RING_ROWS

@@ -6,7 +6,7 @@ import pandas as pd
 import pytest
 
 from vc_traci.cli import main
-from vc_traci.standalone import TRAJECTORY_COLUMNS
+from vc_traci.outputs import TRAJECTORY_COLUMNS
 
 
 def test_paper_command_writes_every_output(tmp_path, capsys):

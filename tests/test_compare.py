@@ -3,8 +3,8 @@
 import pandas as pd
 
 from analysis.__main__ import main as analysis_main
-from vc_traci.capacity import compare, ratio_table, write_saturated_scenario
 from vc_traci.config import load_scenario
+from vc_traci.studies.capacity import compare, ratio_table, write_saturated_scenario
 
 
 def test_saturated_scenario_loads_and_keeps_convoys(metro_copy, tmp_path):

@@ -10,12 +10,12 @@ import pytest
 
 from analysis import metrics
 from vc_traci import barriers, discrete_barriers, qp, train
-from vc_traci.barriers import ClassK
-from vc_traci.channel import DelayEpisode, DelayEpisodes, RandomDelays, T2TChannel
-from vc_traci.controller import ControllerParams, FollowerController
-from vc_traci.speed_limits import SpeedProfile
-from vc_traci.stopping import StationStops, stopping_acceleration
-from vc_traci.train import TrainArrays, TrainParams
+from vc_traci.control.barriers import ClassK
+from vc_traci.control.channel import DelayEpisode, DelayEpisodes, RandomDelays, T2TChannel
+from vc_traci.control.controller import ControllerParams, FollowerController
+from vc_traci.control.speed_limits import SpeedProfile
+from vc_traci.control.stopping import StationStops, stopping_acceleration
+from vc_traci.control.train import TrainArrays, TrainParams
 
 M, SB, EB, B, T, L, D0 = 383_000.0, 1.5, 1.8, 2.0, 2.0, 100.0, 10.0
 DT = 0.1

@@ -5,10 +5,10 @@ import numpy as np
 import pytest
 
 from vc_traci import qp, train
-from vc_traci.channel import T2TChannel
-from vc_traci.controller import ControllerParams, FollowerController
-from vc_traci.follower_step import FollowerStep
-from vc_traci.train import TrainParams
+from vc_traci.control.channel import T2TChannel
+from vc_traci.control.controller import ControllerParams, FollowerController
+from vc_traci.control.follower_step import FollowerStep
+from vc_traci.control.train import TrainParams
 
 DT = 0.1
 
@@ -89,7 +89,7 @@ def test_osqp_failure_degrades_only_the_followers_it_concerns():
 
 def test_follower_step_hands_the_packet_age_to_the_controller():
     """During a delay the controller sees the packet's age (the worst-case predecessor), not 0."""
-    from vc_traci.channel import DelayEpisode, DelayEpisodes
+    from vc_traci.control.channel import DelayEpisode, DelayEpisodes
 
     fol = train.TrainArrays.stack([TrainParams()])
     params = ControllerParams(formulation="discrete")
@@ -111,7 +111,7 @@ def test_follower_step_hands_the_packet_age_to_the_controller():
 
 
 def test_ride_record_counts_braking_beyond_sb_and_jerk():
-    from vc_traci.follower_step import RideRecord
+    from vc_traci.control.follower_step import RideRecord
 
     ride = RideRecord()
     ride.resize(np.arange(0), 2)

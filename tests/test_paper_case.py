@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from vc_traci.controller import ControllerParams
-from vc_traci.paper import run_case, summarize
+from vc_traci.control.controller import ControllerParams
+from vc_traci.studies.paper import run_case, summarize
 
 
 @pytest.fixture(scope="module")

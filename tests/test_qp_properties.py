@@ -7,9 +7,9 @@ from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
 from vc_traci import barriers, qp, train
-from vc_traci.barriers import ClassK
-from vc_traci.controller import ControllerParams, FollowerController
-from vc_traci.train import TrainArrays, TrainParams
+from vc_traci.control.barriers import ClassK
+from vc_traci.control.controller import ControllerParams, FollowerController
+from vc_traci.control.train import TrainArrays, TrainParams
 
 N = 40
 PARAMS = TrainArrays.stack([TrainParams()] * N)

@@ -10,10 +10,10 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from vc_traci.channel import CombinedDelays, DelayEpisode, DelayEpisodes, RandomDelays
-from vc_traci.controller import ControllerParams
+from vc_traci.control.channel import CombinedDelays, DelayEpisode, DelayEpisodes, RandomDelays
+from vc_traci.control.controller import ControllerParams
+from vc_traci.control.train import TrainParams
 from vc_traci.standalone import PiecewiseLeader, simulate_convoys
-from vc_traci.train import TrainParams
 
 CONVOYS = 100
 

@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from vc_traci.speed_limits import SpeedProfile
+from vc_traci.control.speed_limits import SpeedProfile
 
 # One route: 22 m/s from 0, 16 m/s from 1000 m, 22 m/s again from 1500 m.
 PROFILE = SpeedProfile(np.array([[0.0, 1000.0, 1500.0]]), np.array([[22.0, 16.0, 22.0]]))

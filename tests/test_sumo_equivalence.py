@@ -1,7 +1,7 @@
 """The SUMO plugin and the standalone simulator run the same step: same trajectories, step by step.
 
-Both call :class:`vc_traci.follower_step.FollowerStep`; SUMO then applies the commanded speed
-with its Euler update. The cases cover no delay, every regime of (9) over several episodes
+Both call :class:`vc_traci.control.follower_step.FollowerStep`; SUMO then applies the commanded
+speed with its Euler update. The cases cover no delay, every regime of (9) over several episodes
 (including a delay beyond tau_max), random delays with packet loss, and a heterogeneous convoy,
 under both formulations. Follower positions must agree to 1e-9 m at every step.
 """
@@ -11,8 +11,8 @@ import shutil
 import numpy as np
 import pytest
 
-from vc_traci.channel import CombinedDelays, DelayEpisode, DelayEpisodes, RandomDelays
 from vc_traci.config import load_scenario
+from vc_traci.control.channel import CombinedDelays, DelayEpisode, DelayEpisodes, RandomDelays
 from vc_traci.standalone import LeaderProfile, simulate_convoys
 from vc_traci.sumo import connection
 from vc_traci.sumo.plugin import VirtualCouplingListener

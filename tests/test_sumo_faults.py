@@ -12,7 +12,7 @@ import pytest
 
 from vc_traci.config import load_scenario
 from vc_traci.errors import ConfigError
-from vc_traci.safety import run_fault, write_fault_scenario
+from vc_traci.studies.safety import run_fault, write_fault_scenario
 from vc_traci.sumo import connection
 from vc_traci.sumo.plugin import VirtualCouplingListener
 from vc_traci.sumo.runner import run_scenario

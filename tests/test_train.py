@@ -2,8 +2,8 @@ import numpy as np
 import pytest
 
 from vc_traci import train
+from vc_traci.control.train import TrainArrays, TrainParams
 from vc_traci.errors import ConfigError
-from vc_traci.train import TrainArrays, TrainParams
 
 M = 383_000.0
 
@@ -83,7 +83,7 @@ def test_implausible_train_parameters_are_refused(field, value):
 
 @pytest.mark.parametrize("field, value", [("d0_m", 1e11), ("eps_c_s", 1e-300)])
 def test_implausible_controller_parameters_are_refused(field, value):
-    from vc_traci.controller import ControllerParams
+    from vc_traci.control.controller import ControllerParams
     from vc_traci.errors import ConfigError
 
     with pytest.raises(ConfigError) as err:

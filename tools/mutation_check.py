@@ -73,17 +73,21 @@ METRICS = [
 STOPPING = ["tests/test_mutation_kills_units.py", "tests/test_compare.py"]
 
 TESTS_FOR_FILE = {
-    "vc_traci/spacing.py": CONTROL,
-    "vc_traci/barriers.py": CONTROL,
-    "vc_traci/discrete_barriers.py": CONTROL,
-    "vc_traci/qp.py": CONTROL + ["tests/test_numerics.py"],
-    "vc_traci/reference.py": CONTROL,
-    "vc_traci/train.py": CONTROL,
-    "vc_traci/controller.py": CONTROL + ["tests/test_numerics.py"],
-    "vc_traci/follower_step.py": ["tests/test_numerics.py", *CONTROL, "tests/test_sumo_run.py"],
-    "vc_traci/speed_limits.py": UNIT + SUMO,
-    "vc_traci/stopping.py": STOPPING,
-    "vc_traci/channel.py": CHANNEL + ["tests/test_numerics.py"],
+    "vc_traci/control/spacing.py": CONTROL,
+    "vc_traci/control/barriers.py": CONTROL,
+    "vc_traci/control/discrete_barriers.py": CONTROL,
+    "vc_traci/control/qp.py": CONTROL + ["tests/test_numerics.py"],
+    "vc_traci/control/reference.py": CONTROL,
+    "vc_traci/control/train.py": CONTROL,
+    "vc_traci/control/controller.py": CONTROL + ["tests/test_numerics.py"],
+    "vc_traci/control/follower_step.py": [
+        "tests/test_numerics.py",
+        *CONTROL,
+        "tests/test_sumo_run.py",
+    ],
+    "vc_traci/control/speed_limits.py": UNIT + SUMO,
+    "vc_traci/control/stopping.py": STOPPING,
+    "vc_traci/control/channel.py": CHANNEL + ["tests/test_numerics.py"],
     "vc_traci/sumo/plugin.py": PLUGIN
     + ["tests/test_sumo_faults.py", "tests/test_sumo_geometry.py"],
     "vc_traci/sumo/routes.py": PLUGIN + ["tests/test_sumo_geometry.py"],
@@ -107,21 +111,21 @@ class Mutant:
 
 
 SP, BA, DB, QP = (
-    "vc_traci/spacing.py",
-    "vc_traci/barriers.py",
-    "vc_traci/discrete_barriers.py",
-    "vc_traci/qp.py",
+    "vc_traci/control/spacing.py",
+    "vc_traci/control/barriers.py",
+    "vc_traci/control/discrete_barriers.py",
+    "vc_traci/control/qp.py",
 )
 RE, TR, SL, ST = (
-    "vc_traci/reference.py",
-    "vc_traci/train.py",
-    "vc_traci/speed_limits.py",
-    "vc_traci/stopping.py",
+    "vc_traci/control/reference.py",
+    "vc_traci/control/train.py",
+    "vc_traci/control/speed_limits.py",
+    "vc_traci/control/stopping.py",
 )
-CH, CT = "vc_traci/channel.py", "vc_traci/controller.py"
+CH, CT = "vc_traci/control/channel.py", "vc_traci/control/controller.py"
 PL, RO, RC = "vc_traci/sumo/plugin.py", "vc_traci/sumo/routes.py", "vc_traci/sumo/recorder.py"
 ME = "analysis/metrics.py"
-FS = "vc_traci/follower_step.py"
+FS = "vc_traci/control/follower_step.py"
 
 # fmt: off
 MUTANTS = [

@@ -73,9 +73,9 @@ def _add_controller_args(p: argparse.ArgumentParser) -> None:
 
 
 def _cmd_paper(args) -> int:
-    from .barriers import ClassK
-    from .controller import ControllerParams
-    from .paper import format_table, run_paper
+    from .control.barriers import ClassK
+    from .control.controller import ControllerParams
+    from .studies.paper import format_table, run_paper
 
     steps = PAPER_DURATION_S / args.dt
     if steps > MAX_STEPS:
@@ -99,7 +99,7 @@ def _cmd_paper(args) -> int:
 
 
 def _cmd_bench(args) -> int:
-    from .bench import SIZES, bench_json, format_bench, run_bench
+    from .studies.bench import SIZES, bench_json, format_bench, run_bench
 
     sizes = tuple(args.sizes) if args.sizes else SIZES
     if max(sizes) * args.steps > MAX_STEPS:
@@ -137,8 +137,8 @@ def _cmd_run(args) -> int:
 
 
 def _cmd_bench_run(args) -> int:
-    from .bench_sumo import format_ratio, run_ratio_bench
     from .config import load_scenario
+    from .studies.bench_sumo import format_ratio, run_ratio_bench
 
     scenario = load_scenario(args.scenario)
     if args.end is not None and args.end / scenario.step_length_s > MAX_STEPS:
@@ -159,7 +159,7 @@ def _cmd_bench_run(args) -> int:
 
 
 def _cmd_compare(args) -> int:
-    from .capacity import compare, ratio_table
+    from .studies.capacity import compare, ratio_table
 
     policies = ("convoy", "sequential") if args.policy == "both" else (args.policy,)
     _check_out(args.out)
@@ -178,7 +178,7 @@ def _cmd_compare(args) -> int:
 
 
 def _cmd_sweep(args) -> int:
-    from .sweep import load_spec, run_sweep
+    from .studies.sweep import load_spec, run_sweep
 
     load_spec(args.spec)  # a bad spec is reported before anything is written
     _check_out(args.out)
@@ -199,7 +199,7 @@ def _cmd_sweep(args) -> int:
 
 
 def _cmd_safety(args) -> int:
-    from .safety import safety_table
+    from .studies.safety import safety_table
 
     if not args.no_sumo:
         from .config import load_scenario

@@ -17,10 +17,10 @@ from dataclasses import dataclass, field, fields
 from pathlib import Path
 
 from . import checks
-from .channel import DelayEpisode
-from .controller import ControllerParams
+from .control.channel import DelayEpisode
+from .control.controller import ControllerParams
+from .control.train import TrainParams, check_follower_pair
 from .errors import ConfigError
-from .train import TrainParams, check_follower_pair
 
 if sys.version_info >= (3, 11):
     import tomllib

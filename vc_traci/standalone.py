@@ -2,7 +2,8 @@
 
 Any number of convoys of the same formation run side by side on independent lines, all followers
 of all convoys in one batch. Integration is the semi-implicit Euler update SUMO uses
-(:func:`vc_traci.train.euler_step`), so the SUMO plugin can be checked against this step by step.
+(:func:`vc_traci.control.train.euler_step`), so the SUMO plugin can be checked against this
+step by step.
 
 Order within step k (time t = k dt): every train sends its state (p, v, a) where a is its
 realised acceleration over the previous step (what SUMO reports, and all a train can know of
@@ -19,28 +20,12 @@ from dataclasses import dataclass, fields
 import numpy as np
 import pandas as pd
 
-from . import spacing, train
-from .channel import T2TChannel
-from .controller import ControllerParams, FollowerController
+from .control import spacing, train
+from .control.channel import T2TChannel
+from .control.controller import ControllerParams, FollowerController
+from .control.follower_step import FollowerStep, RideRecord
 from .errors import ConfigError
-from .follower_step import FollowerStep, RideRecord
-
-TRAJECTORY_COLUMNS = [
-    "time",
-    "train",
-    "position",
-    "speed",
-    "acceleration",
-    "force",
-    "force_ref",
-    "gap",
-    "safe_gap",
-    "pred_position_rx",
-    "pred_speed_rx",
-    "pred_accel_rx",
-    "delayed",
-    "feasible",
-]
+from .outputs import TRAJECTORY_COLUMNS
 
 
 @dataclass(frozen=True)
@@ -121,7 +106,7 @@ def simulate_convoys(
     position i >= 1 -> link c * (len(formation) - 1) + i - 1. Step k is at time
     ``start_time_s`` + k dt (delay episodes are in that clock; the leader profile starts at
     ``start_time_s``). ``speed_limit_mps`` caps the followers' speed as a constant line
-    limit does in SUMO (:meth:`vc_traci.controller.FollowerController.step`).
+    limit does in SUMO (:meth:`vc_traci.control.controller.FollowerController.step`).
     """
     if len(formation) < 2:
         raise ConfigError("trains", "a convoy needs at least 2 trains (a leader and a follower)")

@@ -28,14 +28,14 @@ import logging
 import numpy as np
 from traci.step import StepListener
 
-from .. import spacing, train
-from ..channel import DelayEpisode, DelayEpisodes, T2TChannel
 from ..config import Scenario
-from ..controller import ControlOutput, FollowerController
+from ..control import spacing, train
+from ..control.channel import DelayEpisode, DelayEpisodes, T2TChannel
+from ..control.controller import ControlOutput, FollowerController
+from ..control.follower_step import FollowerStep
+from ..control.speed_limits import SpeedProfile
+from ..control.stopping import StationStops
 from ..errors import ConfigError
-from ..follower_step import FollowerStep
-from ..speed_limits import SpeedProfile
-from ..stopping import StationStops
 from .routes import RouteGeometry, padded
 
 _log = logging.getLogger(__name__)
@@ -79,7 +79,7 @@ class VirtualCouplingListener(StepListener):
 
     With ``control=False`` it only tracks vehicles (the ``--no-vc`` baseline uses the same
     reads, so timings compare like with like). ``delay_model`` replaces the scenario's delay
-    episodes by any model of :mod:`vc_traci.channel` (links are followers in handover order).
+    episodes by any model of :mod:`vc_traci.control.channel` (links: followers in handover order).
     With ``control=True`` SUMO must run without teleports (``--time-to-teleport -1``).
     """
 

@@ -15,15 +15,14 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from .. import train
-from ..standalone import TRAJECTORY_COLUMNS
+from ..control import train
+from ..outputs import SUMO_TRAJECTORY_COLUMNS
 from .plugin import INVALID, VirtualCouplingListener
 from .routes import station_arrays
 
 STOPPED_MPS = 0.1
 PASS_BEYOND_M = 1.0
 PLATFORM_TOLERANCE_M = 1.0
-SUMO_TRAJECTORY_COLUMNS = TRAJECTORY_COLUMNS + ["edge", "lane_pos"]
 
 
 def _valid(values: np.ndarray) -> np.ndarray:

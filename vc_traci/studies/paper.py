@@ -6,11 +6,11 @@ from pathlib import Path
 
 import numpy as np
 
-from . import atomic
-from .channel import DelayEpisode, DelayEpisodes
-from .controller import ControllerParams
-from .standalone import LeaderProfile, SimulationResult, simulate_convoys
-from .train import TrainParams
+from .. import atomic
+from ..control.channel import DelayEpisode, DelayEpisodes
+from ..control.controller import ControllerParams
+from ..control.train import TrainParams
+from ..standalone import LeaderProfile, SimulationResult, simulate_convoys
 
 # Delay case: tau = tau_max = 0.4 s on link 0->1 (link index 0) from t' = 50 s to t'' = 120 s.
 PAPER_CASES: dict[str, tuple[DelayEpisode, ...]] = {

@@ -13,9 +13,9 @@ import json
 
 import numpy as np
 
-from .controller import ControllerParams
-from .standalone import LeaderProfile, simulate_convoys
-from .train import TrainParams
+from ..control.controller import ControllerParams
+from ..control.train import TrainParams
+from ..standalone import LeaderProfile, simulate_convoys
 
 PAPER_STEP_US = 2800.0  # paper: 2.8 ms per control step and follower (MATLAB quadprog + ode45)
 SIZES = (2, 100, 1_000, 10_000)

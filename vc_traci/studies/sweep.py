@@ -32,9 +32,9 @@ import tempfile
 from concurrent.futures import ThreadPoolExecutor, as_completed
 from pathlib import Path
 
-from . import checks
-from .config import STATION_POLICIES, _read_toml
-from .errors import ConfigError, VcTraciError
+from .. import checks
+from ..config import STATION_POLICIES, _read_toml
+from ..errors import ConfigError, VcTraciError
 from .isolation import run_json_child
 
 GRID_KEYS = {
@@ -154,9 +154,9 @@ def run_point(scenario_path: str, point: dict, work_dir: str) -> dict:
     """One run of the grid (call in a fresh process: libsumo runs one simulation per process)."""
     from dataclasses import replace
 
+    from ..config import load_scenario
+    from ..sumo.runner import run_scenario
     from .capacity import sumo_signalling_args, write_saturated_scenario
-    from .config import load_scenario
-    from .sumo.runner import run_scenario
 
     base = load_scenario(scenario_path)
     controller = {k: point[k] for k in ("d0_m", "eps_c_s", "class_k") if k in point}
@@ -209,7 +209,9 @@ def run_point_isolated(scenario_path: str, point: dict) -> dict:
     """``run_point`` in a child interpreter (works inside daemonic Dask workers too)."""
     with tempfile.TemporaryDirectory(prefix="vc_sweep_") as work:
         return run_json_child(
-            "vc_traci.sweep", [scenario_path, json.dumps(point), work], f"run {point['run_id']}"
+            "vc_traci.studies.sweep",
+            [scenario_path, json.dumps(point), work],
+            f"run {point['run_id']}",
         )
 
 
@@ -242,7 +244,7 @@ class ResultsFile:
 
     def _repair(self, rows: list[dict]) -> None:
         """Rewrite the file without a torn last line (atomically), keeping every whole row."""
-        from . import atomic
+        from .. import atomic
 
         with atomic.atomic_path(self.path) as tmp, open(tmp, "w", newline="") as fh:
             w = csv.DictWriter(fh, self.columns)
@@ -331,7 +333,7 @@ def run_sweep(
 
 
 if __name__ == "__main__":  # child entry point of run_point_isolated
-    from .errors import VcTraciError as _E
+    from ..errors import VcTraciError as _E
 
     try:
         print(json.dumps(run_point(sys.argv[1], json.loads(sys.argv[2]), sys.argv[3])))

@@ -28,9 +28,9 @@ import xml.etree.ElementTree as ET
 from dataclasses import replace
 from pathlib import Path
 
-from . import atomic
-from .config import Scenario, load_scenario, read_sumocfg
-from .errors import ConfigError
+from .. import atomic
+from ..config import Scenario, load_scenario, read_sumocfg
+from ..errors import ConfigError
 from .isolation import run_json_child
 
 MODES = ("fixed_block", "moving_block", "virtual_coupling")
@@ -184,7 +184,7 @@ def _toml(v) -> str:
 
 def run_mode(folder: str, out: str, mode: str, vc_signalling: str = "fixed_block") -> dict:
     """Run one saturated scenario (in a child process: one libsumo simulation per process)."""
-    from .sumo.runner import run_scenario
+    from ..sumo.runner import run_scenario
 
     scenario = load_scenario(folder)
     extra = sumo_signalling_args(mode, vc_signalling)
@@ -199,8 +199,10 @@ def run_mode(folder: str, out: str, mode: str, vc_signalling: str = "fixed_block
 
 
 def run_in_child(folder: str, out: str, mode: str, vc_signalling: str = "fixed_block") -> dict:
-    """``run_mode`` in a fresh interpreter (:mod:`vc_traci.isolation`)."""
-    return run_json_child("vc_traci.capacity", [folder, out, mode, vc_signalling], f"{mode} run")
+    """``run_mode`` in a fresh interpreter (:mod:`vc_traci.studies.isolation`)."""
+    return run_json_child(
+        "vc_traci.studies.capacity", [folder, out, mode, vc_signalling], f"{mode} run"
+    )
 
 
 def compare(

@@ -12,9 +12,9 @@ from typing import NamedTuple
 
 import numpy as np
 
+from ..errors import ConfigError
 from . import barriers, discrete_barriers, qp, reference, spacing, train
 from .barriers import ClassK
-from .errors import ConfigError
 
 INFEASIBLE_BRAKING = ("full", "emergency", "slack")
 FORMULATIONS = ("paper", "discrete")
@@ -33,7 +33,7 @@ class ControllerParams:
     infeasible follower applies, ``full`` (-M B, the mechanical limit (3)) or ``emergency``
     (deceleration EB_i, u = max(-M B, r - M EB_i)): the rate its own follower's RBD (6) assumes,
     or ``slack`` (the slack-relaxed QP of the paper's Remark, slack weight rho = slack_weight H,
-    :func:`vc_traci.qp.slack_relaxed`).
+    :func:`vc_traci.control.qp.slack_relaxed`).
     """
 
     d0_m: float = 10.0
@@ -164,8 +164,8 @@ class FollowerController:
         law to a station's stop point); the HOCBF filter applies unchanged.
 
         With ``formulation = "discrete"`` the bounds come from
-        :mod:`vc_traci.discrete_barriers` instead of (18)/(21); they need ``dt_s`` and the age of
-        the received packet ``age_s`` (default 0), and braking is capped at EB_i.
+        :mod:`vc_traci.control.discrete_barriers` instead of (18)/(21); they need ``dt_s`` and the
+        age of the received packet ``age_s`` (default 0), and braking is capped at EB_i.
         """
         p = self.params
         f = self.followers

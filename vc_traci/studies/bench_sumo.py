@@ -18,8 +18,8 @@ def _child(scenario: str, out: str, mode: str, end: str) -> dict:
     """One timed run (in the child interpreter)."""
     import dataclasses
 
-    from .config import load_scenario
-    from .sumo.runner import run_scenario
+    from ..config import load_scenario
+    from ..sumo.runner import run_scenario
 
     s = load_scenario(scenario)
     if end != "none":
@@ -33,7 +33,7 @@ def _child(scenario: str, out: str, mode: str, end: str) -> dict:
 def _one(scenario: str, vc: bool, end_s) -> dict:
     with tempfile.TemporaryDirectory() as out:
         args = [scenario, out, "vc" if vc else "novc", "none" if end_s is None else repr(end_s)]
-        return run_json_child("vc_traci.bench_sumo", args, "benchmark run")
+        return run_json_child("vc_traci.studies.bench_sumo", args, "benchmark run")
 
 
 def run_ratio_bench(scenario: str, repeats: int = 3, end_s=None) -> dict:

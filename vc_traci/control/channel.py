@@ -17,7 +17,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .errors import ConfigError
+from ..errors import ConfigError
 
 _TIME_EPS = 1e-9  # s; steps are k * dt in floating point
 

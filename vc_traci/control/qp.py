@@ -20,7 +20,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .errors import ConfigError
+from ..errors import ConfigError
 
 BACKENDS = ("exact", "osqp")
 _log = logging.getLogger(__name__)

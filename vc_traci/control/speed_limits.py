@@ -4,7 +4,7 @@ A follower must be at or below every limit from the point where that limit start
 service braking b it can meet a limit v_j starting at s_j from position s if
 v <= sqrt(v_j^2 + 2 b (s_j - s)); the allowed speed now is the least of these over the limits
 ahead and the current one. The controller then caps its traction so that the Euler step ends at
-or below that speed (:meth:`vc_traci.controller.FollowerController.step`).
+or below that speed (:meth:`vc_traci.control.controller.FollowerController.step`).
 """
 
 from __future__ import annotations

@@ -2,8 +2,8 @@
 
 Rows: the paper's two cases (standalone) and a SUMO scenario (metro_line), at dt = 0.02, 0.1 and
 0.2 s, for the paper's formulation (alpha = b^2), the paper's with alpha = b|b|, and the
-discrete-time formulation (:mod:`vc_traci.discrete_barriers`). Margin = true gap - safe gap (5)
-over every follower and step; collisions = a true gap below 0 (standalone) or SUMO's own
+discrete-time formulation (:mod:`vc_traci.control.discrete_barriers`). Margin = true gap - safe
+gap (5) over every follower and step; collisions = a true gap below 0 (standalone) or SUMO's own
 collision output. Fault scenarios (several delays, random delays, loss, a delay longer than
 tau_max) run with the discrete formulation and are reported in ``faults.csv``.
 """
@@ -17,14 +17,14 @@ from pathlib import Path
 
 import pandas as pd
 
-from . import atomic
-from .barriers import ClassK
-from .channel import CombinedDelays, DelayEpisode, DelayEpisodes, RandomDelays
-from .controller import ControllerParams
+from .. import atomic
+from ..control.barriers import ClassK
+from ..control.channel import CombinedDelays, DelayEpisode, DelayEpisodes, RandomDelays
+from ..control.controller import ControllerParams
+from ..control.train import TrainParams
+from ..standalone import LeaderProfile, simulate_convoys
 from .isolation import run_json_child
 from .paper import PAPER_CASES
-from .standalone import LeaderProfile, simulate_convoys
-from .train import TrainParams
 
 DTS = (0.02, 0.1, 0.2)
 FORMULATIONS = {
@@ -63,7 +63,7 @@ def paper_row(case: str, dt: float, formulation: str) -> dict:
 def sumo_row(scenario_path: str, dt: float, formulation: str) -> dict:
     """One SUMO run in a child interpreter (libsumo: one simulation per process)."""
     s = run_json_child(
-        "vc_traci.safety",
+        "vc_traci.studies.safety",
         [scenario_path, repr(dt), formulation],
         f"{scenario_path} at dt {dt} ({formulation})",
     )
@@ -80,8 +80,8 @@ def sumo_row(scenario_path: str, dt: float, formulation: str) -> dict:
 def _sumo_child(scenario_path: str, dt: float, formulation: str) -> dict:
     import tempfile
 
-    from .config import load_scenario
-    from .sumo.runner import run_scenario
+    from ..config import load_scenario
+    from ..sumo.runner import run_scenario
 
     s = load_scenario(scenario_path)
     s = replace(s, step_length_s=dt, controller=controller_for(s.controller, formulation))
@@ -168,7 +168,7 @@ def write_fault_scenario(src: str | Path, dst: str | Path, fault: str) -> Path:
     import shutil
     import xml.etree.ElementTree as ET
 
-    from .config import load_scenario, read_sumocfg
+    from ..config import load_scenario, read_sumocfg
 
     if fault not in SUMO_FAULTS:
         raise ValueError(f"unknown fault {fault!r}")
@@ -228,7 +228,7 @@ def sumo_fault_row(scenario_path: str | Path, fault: str, dt: float) -> dict:
     """One fault run in a child interpreter; the margin is also recomputed from a trajectory
     sampled every step (:func:`analysis.metrics.rbd_margins`)."""
     return run_json_child(
-        "vc_traci.safety",
+        "vc_traci.studies.safety",
         ["--fault", str(scenario_path), fault, repr(dt)],
         f"{scenario_path} with {fault} at dt {dt}",
     )
@@ -241,8 +241,8 @@ def run_fault(scenario_path, fault: str, dt: float, end_s: float | None = None) 
 
     from analysis import metrics
 
-    from .config import load_scenario
-    from .sumo.runner import run_scenario
+    from ..config import load_scenario
+    from ..sumo.runner import run_scenario
 
     with tempfile.TemporaryDirectory() as tmp:
         folder = write_fault_scenario(scenario_path, Path(tmp) / "scenario", fault)
@@ -277,7 +277,7 @@ def run_fault(scenario_path, fault: str, dt: float, end_s: float | None = None) 
 
 def sumo_fault_table(scenario_path, dts=DTS, progress: bool = True) -> pd.DataFrame:
     """Every SUMO fault: the delays at every dt in ``dts``, the others at the scenario's own."""
-    from .config import load_scenario
+    from ..config import load_scenario
 
     own = load_scenario(scenario_path).step_length_s
     jobs = [("delays_every_link", dt) for dt in dts]

@@ -11,7 +11,7 @@ import json
 import subprocess
 import sys
 
-from .errors import VcTraciError
+from ..errors import VcTraciError
 
 
 def run_json_child(module: str, args: list[str], what: str) -> dict:

@@ -12,7 +12,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .errors import ConfigError
+from ..errors import ConfigError
 
 # Ranges a rail vehicle's parameters lie in (SI): wider than any train, narrow enough to catch
 # a unit slip (tonnes for kg) or a typo of exponents before it reaches the numerics.

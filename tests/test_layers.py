@@ -1,0 +1,113 @@
+"""The package tree shows the layers, and imports only run downward:
+
+    cli -> studies -> sumo (the SUMO adapter) | standalone -> config -> control -> errors
+
+Checked on the source (every import statement, also inside functions), so it fails as soon as a
+module of the control math imports SUMO or a lower layer imports a higher one.
+"""
+
+import ast
+from pathlib import Path
+
+import pytest
+
+PKG = Path(__file__).resolve().parents[1] / "vc_traci"
+SUMO_MODULES = {"libsumo", "traci", "sumolib", "sumo"}
+# layer of every module (by its dotted name below vc_traci); higher numbers may import lower.
+LAYERS = {
+    "errors": 0,
+    "atomic": 1,
+    "outputs": 1,
+    "control": 1,
+    "checks": 2,
+    "config": 3,
+    "standalone": 4,
+    "sumo": 4,
+    "studies": 5,
+    "cli": 6,
+    "__main__": 7,
+    "__init__": 7,
+}
+
+
+def _layer(module: str) -> int:
+    return LAYERS[module.split(".")[0]]
+
+
+def _imports(path: Path):
+    """(absolute module names below vc_traci, third-party top-level names) imported by a file."""
+    rel = path.relative_to(PKG).with_suffix("")
+    package = list(rel.parts[:-1]) if rel.name != "__init__" else list(rel.parts[:-1])
+    inner, outer = set(), set()
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.Import):
+            for alias in node.names:
+                top = alias.name.split(".")[0]
+                if top == "vc_traci":
+                    inner.add(alias.name.split(".", 1)[1])
+                else:
+                    outer.add(top)
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = package[: len(package) - (node.level - 1)]
+                target = ".".join(base + ([node.module] if node.module else []))
+                names = (
+                    [target]
+                    if node.module
+                    else [f"{target}.{a.name}".strip(".") for a in node.names]
+                )
+                inner.update(n for n in names if n)
+            elif node.module and node.module.split(".")[0] == "vc_traci":
+                inner.add(node.module.split(".", 1)[1] if "." in node.module else "__init__")
+            elif node.module:
+                outer.add(node.module.split(".")[0])
+    return inner, outer
+
+
+MODULES = sorted(p for p in PKG.rglob("*.py"))
+
+
+def _name(path: Path) -> str:
+    rel = path.relative_to(PKG).with_suffix("")
+    return ".".join(rel.parts)
+
+
+@pytest.mark.parametrize("path", MODULES, ids=_name)
+def test_imports_only_run_downward(path):
+    me = _name(path)
+    inner, outer = _imports(path)
+    for target in inner:
+        if target.split(".")[0] == me.split(".")[0]:
+            continue  # within one layer package
+        assert _layer(target) < _layer(me) or me.split(".")[-1] == "__init__", (
+            f"{me} (layer {_layer(me)}) imports {target} (layer {_layer(target)})"
+        )
+    if _layer(me) <= LAYERS["config"] or me.startswith("standalone"):
+        assert not (outer & SUMO_MODULES), f"{me} imports SUMO: {sorted(outer & SUMO_MODULES)}"
+
+
+def test_only_the_sumo_adapter_talks_to_sumo():
+    talkers = {
+        _name(p) for p in MODULES if _imports(p)[1] & {"libsumo", "traci", "sumolib", "sumo"}
+    }
+    assert talkers and all(t.startswith("sumo.") for t in talkers), sorted(talkers)
+
+
+def test_the_check_catches_a_control_module_importing_sumo(tmp_path, monkeypatch):
+    """The check can fail: a control module with ``import libsumo`` inside a function."""
+    fake = PKG / "control" / "_layer_probe.py"
+    fake.write_text("def f():\n    import libsumo\n\n    return libsumo\n")
+    try:
+        with pytest.raises(AssertionError, match="imports SUMO"):
+            test_imports_only_run_downward(fake)
+    finally:
+        fake.unlink()
+
+
+def test_public_api_importable_as_documented():
+    from vc_traci import VirtualCouplingListener, load_scenario, run_scenario
+    from vc_traci.config import load_scenario as ls
+    from vc_traci.sumo.plugin import VirtualCouplingListener as vcl
+    from vc_traci.sumo.runner import run_scenario as rs
+
+    assert (VirtualCouplingListener, load_scenario, run_scenario) == (vcl, ls, rs)
