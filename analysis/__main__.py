@@ -1,6 +1,7 @@
-"""``python -m analysis DIR``: regenerate tables and figures of a saved output folder.
+"""``python -m analysis DIR``: draw the figures of a saved output folder.
 
-Works on a ``run`` folder (trajectory.csv, summary.json), a ``paper`` case folder, a ``compare``
+Works on a ``run`` folder (the same figures ``run`` draws: train graph, RBD margin, station
+throughput), a ``paper`` case folder, a ``compare``
 folder (comparison.csv) or a ``sweep`` folder (results.csv), without re-simulating.
 """
 
@@ -14,7 +15,7 @@ from pathlib import Path
 def regenerate(folder: Path) -> list[Path]:
     import pandas as pd
 
-    from . import capacity_plots, convoy_plots, sweep_plots
+    from . import capacity_plots, convoy_plots, run_plots, sweep_plots
 
     written: list[Path] = []
     if (folder / "comparison.csv").is_file():
@@ -26,8 +27,7 @@ def regenerate(folder: Path) -> list[Path]:
         if not traj.is_file():
             continue
         if (case / "stations.csv").is_file():
-            p = capacity_plots.plot_train_graph(case, case / "train_graph.png", f"({case.name})")
-            written += [p] if p else []
+            written += run_plots.plot_run(case)
         else:
             written += convoy_plots.plot_convoy(pd.read_csv(traj), case, f"({case.name})")
     return written

@@ -16,10 +16,35 @@ PAPER_DURATION_S = 200.0  # paper.run_paper's case length
 
 
 class OneLineParser(argparse.ArgumentParser):
-    """argparse, but a usage error is one line ``error: <prog>: <message>`` and exit code 2."""
+    """argparse, but a usage error is one line ``error: <prog>: <message>`` and exit code 2,
+    and every ``--help`` shows the defaults."""
+
+    def __init__(self, *args, **kwargs):
+        kwargs.setdefault("formatter_class", argparse.ArgumentDefaultsHelpFormatter)
+        super().__init__(*args, **kwargs)
 
     def error(self, message: str):
         self.exit(2, f"error: {self.prog}: {message}\n")
+
+
+def _version() -> str:
+    from . import __version__
+
+    try:
+        import libsumo
+
+        sumo = libsumo.__version__ if hasattr(libsumo, "__version__") else "?"
+    except ImportError:
+        sumo = "not installed"
+    return f"vc_traci {__version__} (libsumo {sumo}, Python {sys.version.split()[0]})"
+
+
+def _scenario_path(text: str) -> str:
+    """A scenario path as given, else one shipped with vc_traci (``metro_line`` or
+    ``sumo_scenarios/metro_line`` from any directory)."""
+    from .config import find_scenario
+
+    return str(find_scenario(text))
 
 
 def _number(kind, lo=None, hi=None, lo_open=False):
@@ -56,19 +81,19 @@ def _add_controller_args(p: argparse.ArgumentParser) -> None:
         "--backend",
         choices=("exact", "osqp"),
         default="exact",
-        help="QP backend (default: exact closed form)",
+        help="QP backend: exact closed form or OSQP",
     )
     p.add_argument(
         "--class-k",
         choices=("square", "signed_square", "linear"),
         default="square",
-        help="class-K function alpha (default: square, as in the paper)",
+        help="class-K function alpha (square: the paper's)",
     )
     p.add_argument(
         "--class-k-gain",
         type=_number(float, 0.0, 1e6, lo_open=True),
         default=1.0,
-        help="gain k of alpha (default 1)",
+        help="gain k of alpha",
     )
 
 
@@ -128,11 +153,29 @@ def _cmd_run(args) -> int:
         _check_out(default_out_dir(scenario, not args.no_vc))
     else:
         _check_out(args.out)
+    import shlex
+    from dataclasses import replace
+
+    if args.end is not None:
+        scenario = replace(scenario, end_s=args.end)
+    extra = shlex.split(args.sumo_args) if args.sumo_args else []
+    if args.seed is not None:
+        extra += ["--seed", str(args.seed)]
     result = run_scenario(
-        scenario, args.out, vc=not args.no_vc, gui=args.gui, progress=not args.no_progress
+        scenario,
+        args.out,
+        vc=not args.no_vc,
+        gui=args.gui,
+        progress=not args.no_progress,
+        extra_sumo_args=extra,
+        plots=not args.no_plots,
+        quit_on_end=args.quit_on_end,
+        command_line=["python", "-m", "vc_traci", *sys.argv[1:]],
     )
     print(format_summary(result.summary))
     print(f"outputs in {result.out_dir}")
+    for figure in result.figures:
+        print(f"figure: {figure}")
     return 0
 
 
@@ -222,23 +265,45 @@ def build_parser() -> argparse.ArgumentParser:
     parser = OneLineParser(
         prog="python -m vc_traci",
         description="Virtually coupled trains under a HOCBF controller, with Eclipse SUMO.",
+        epilog="Start with: python -m vc_traci run sumo_scenarios/metro_line",
     )
-    sub = parser.add_subparsers(dest="command", required=True, parser_class=OneLineParser)
+    parser.add_argument("--version", action="version", version=_version())
+    sub = parser.add_subparsers(dest="command", parser_class=OneLineParser, metavar="COMMAND")
 
     p = sub.add_parser("run", help="simulate a SUMO scenario folder with VC convoys")
-    p.add_argument("scenario", help="scenario folder (with a .sumocfg and vc.toml) or its vc.toml")
+    p.add_argument(
+        "scenario",
+        type=_scenario_path,
+        help="scenario folder (a .sumocfg and vc.toml), its vc.toml or its .sumocfg",
+    )
     p.add_argument("--out", help="output folder (default: a new timestamped folder under runs/)")
     p.add_argument(
         "--no-vc",
         action="store_true",
         help="baseline: every train, followers included, under SUMO's Rail model",
     )
+    p.add_argument(
+        "--end",
+        type=_number(float, 0.0, 1e9, lo_open=True),
+        help="simulate until this time [s] (default: vc.toml's end_s, else the sumocfg's end)",
+    )
+    p.add_argument("--seed", type=_number(int, 0, 2**31 - 1), help="SUMO's random seed")
+    p.add_argument(
+        "--sumo-args",
+        metavar='"ARGS"',
+        help='more SUMO options, e.g. "--fcd-output fcd.xml --no-warnings" (FCD: replay in '
+        "sumo-gui)",
+    )
+    p.add_argument("--no-plots", action="store_true", help="write no figures")
     p.add_argument("--gui", action="store_true", help="run in sumo-gui (through traci)")
+    p.add_argument(
+        "--quit-on-end", action="store_true", help="with --gui: close the window at the end"
+    )
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(func=_cmd_run)
 
     p = sub.add_parser("compare", help="capacity: fixed block vs moving block vs virtual coupling")
-    p.add_argument("scenario", help="scenario folder")
+    p.add_argument("scenario", type=_scenario_path, help="scenario folder")
     p.add_argument("--out", required=True, help="output folder")
     p.add_argument(
         "--convoys", type=_number(int, 1, 10_000), default=40, help="convoys queued at the origin"
@@ -253,13 +318,13 @@ def build_parser() -> argparse.ArgumentParser:
         "--policy",
         choices=("convoy", "sequential", "both"),
         default="both",
-        help="station policy of the VC convoys (default: both)",
+        help="station policy of the VC convoys",
     )
     p.add_argument(
         "--vc-signalling",
         choices=("fixed_block", "moving_block"),
         default="fixed_block",
-        help="signalling between VC convoys (default: the line's fixed blocks)",
+        help="signalling between VC convoys (fixed_block: the line's blocks)",
     )
     p.add_argument("--no-progress", action="store_true")
     p.set_defaults(func=_cmd_compare)
@@ -274,16 +339,16 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("safety-table", help="true RBD margin per formulation and step length")
     p.add_argument("--out", required=True, help="output folder (safety.csv, faults.csv)")
-    p.add_argument("--scenario", default="sumo_scenarios/metro_line", help="SUMO scenario rows")
+    p.add_argument(
+        "--scenario", type=_scenario_path, default="metro_line", help="SUMO scenario rows"
+    )
     p.add_argument("--no-sumo", action="store_true", help="only the standalone rows")
     p.add_argument("--no-progress", action="store_true")
     p.set_defaults(func=_cmd_safety)
 
     p = sub.add_parser("bench-run", help="wall time of a VC run vs --no-vc, alternating, as ratio")
-    p.add_argument("scenario", nargs="?", default="sumo_scenarios/metro_line")
-    p.add_argument(
-        "--repeats", type=_number(int, 1, 1000), default=3, help="pairs of runs (default 3)"
-    )
+    p.add_argument("scenario", nargs="?", type=_scenario_path, default="metro_line")
+    p.add_argument("--repeats", type=_number(int, 1, 1000), default=3, help="pairs of runs")
     p.add_argument(
         "--end",
         type=_number(float, 0.0, 1e9, lo_open=True),
@@ -298,7 +363,7 @@ def build_parser() -> argparse.ArgumentParser:
         "--dt",
         type=_number(float, 1e-4, 5.0),
         default=0.02,
-        help="step length [s], 1e-4 to 5 (default 0.02)",
+        help="step length [s], 1e-4 to 5",
     )
     _add_controller_args(p)
     p.set_defaults(func=_cmd_paper)
@@ -309,7 +374,7 @@ def build_parser() -> argparse.ArgumentParser:
         "--sizes",
         type=_number(int, 1, 1_000_000),
         nargs="+",
-        help="follower counts (default 2 100 1000 10000)",
+        help="follower counts (default: 2 100 1000 10000)",
     )
     p.add_argument(
         "--steps",
@@ -327,6 +392,9 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
+    if args.command is None:  # the command list, not an error
+        parser.print_help()
+        return 0
     try:
         return args.func(args)
     except VcTraciError as err:

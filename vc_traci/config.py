@@ -111,6 +111,7 @@ class VehicleInfo:
     depart_pos: str | None = None
     depart_edge: str | None = None
     insertion_checks: str | None = None
+    dwell_s: float = 0.0  # sum of its stops' durations (for the expected end of a run)
 
 
 @dataclass(frozen=True)
@@ -150,9 +151,22 @@ class Scenario:
         return {c[i]: c[i - 1] for c in self.convoys for i in range(1, len(c))}
 
     @property
+    def convoy_names(self) -> list[str]:
+        """A name per convoy: the common id prefix of its trains before their last "." (``c03``
+        for ``c03.0, c03.1, ...``), else ``convoy<i>``."""
+        names = []
+        for i, c in enumerate(self.convoys):
+            prefix = c[0].rpartition(".")[0]
+            same = prefix and all(t.rpartition(".")[0] == prefix for t in c)
+            names.append(prefix if same else f"convoy{i:02d}")
+        if len(set(names)) < len(names):  # prefixes not unique: number them
+            names = [f"convoy{i:02d}" for i in range(len(self.convoys))]
+        return names
+
+    @property
     def convoy_of(self) -> dict[str, str]:
-        """train id -> convoy name (its leader's id)."""
-        return {t: c[0] for c in self.convoys for t in c}
+        """train id -> convoy name (:attr:`convoy_names`)."""
+        return {t: name for name, c in zip(self.convoy_names, self.convoys, strict=True) for t in c}
 
 
 def _number(data: dict, key: str, source: str, default=None, positive=True, prefix=""):
@@ -401,6 +415,9 @@ def read_vehicles(files: dict[str, list[Path]], roots=None) -> dict[str, Vehicle
                     "depart_pos": v.get("departPos"),
                     "depart_edge": v.get("departEdge"),
                     "insertion_checks": v.get("insertionChecks"),
+                    "dwell_s": sum(
+                        parse_time(stop.get("duration")) or 0.0 for stop in v.findall("stop")
+                    ),
                 }
                 if tag != "flow":
                     raw = v.get("depart", "0")
@@ -774,23 +791,49 @@ def _delays(data: dict, followers: set[str], src: str) -> list[DelaySpec]:
     return delays
 
 
-def load_scenario(path: str | Path) -> Scenario:
-    """Load and validate a scenario folder (or its vc.toml)."""
+SHIPPED_SCENARIOS = Path(__file__).resolve().parents[1] / "sumo_scenarios"
+
+
+def find_scenario(path: str | Path) -> Path:
+    """``path`` if it exists, else the scenario of that name shipped with vc_traci
+    (``metro_line`` or ``sumo_scenarios/metro_line`` work from any directory); else ``path``
+    unchanged, for :func:`load_scenario` to report."""
     path = Path(path)
+    if path.exists():
+        return path
+    for candidate in (SHIPPED_SCENARIOS / path, SHIPPED_SCENARIOS / path.name):
+        if path.parts and candidate.exists():
+            return candidate
+    return path
+
+
+def load_scenario(path: str | Path) -> Scenario:
+    """Load and validate a scenario: its folder, its vc.toml, or its .sumocfg (the vc.toml
+    beside it is read, and that sumocfg is used)."""
+    path = Path(path)
+    given_sumocfg = None
     if path.is_dir():
         config_file = path / CONFIG_NAME
+    elif path.suffix == ".sumocfg":
+        config_file, given_sumocfg = path.parent / CONFIG_NAME, path
     else:
         config_file = path
     if not config_file.exists():
         if not path.exists():
             raise ConfigError("scenario", f"no such folder or file: {path}")
-        raise ConfigError("file", f"no {CONFIG_NAME} here (the VC configuration)", str(config_file))
+        hint = f"; `python -m vc_traci init {config_file.parent}` writes one"
+        raise ConfigError(
+            "file", f"no {CONFIG_NAME} here (the VC configuration){hint}", str(config_file)
+        )
     src = str(config_file)
     data = _read_toml(config_file)
     checks.check_keys(data, _TOP_KEYS, "", src)
     folder = config_file.parent
 
-    if "sumocfg" in data:
+    if given_sumocfg is not None:
+        sumocfg = given_sumocfg
+        _check_file(sumocfg, "sumocfg", src)
+    elif "sumocfg" in data:
         if not isinstance(data["sumocfg"], str) or not data["sumocfg"].strip():
             raise ConfigError("sumocfg", "must be a file name", src)
         sumocfg = folder / data["sumocfg"]

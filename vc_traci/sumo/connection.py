@@ -47,6 +47,17 @@ def sumo_errors(api) -> tuple[type[BaseException], ...]:
     return (api.TraCIException, api.FatalTraCIError)
 
 
+def check_display() -> None:
+    """sumo-gui needs a display: say so at once instead of traci's 60 s of retries."""
+    if sys.platform.startswith("linux") and not (
+        os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")
+    ):
+        raise SumoError(
+            "--gui needs a display, and DISPLAY is not set: run without --gui (and write "
+            '--sumo-args "--fcd-output fcd.xml" to replay it in sumo-gui), or under xvfb-run'
+        )
+
+
 def start(args: list[str], gui: bool = False):
     """Start SUMO with ``args`` (without the binary); return the API module to drive it."""
     api = api_module(gui)

@@ -78,8 +78,67 @@ def count_collisions(path: Path) -> int:
 
 
 class RunResult:
-    def __init__(self, out_dir: Path, summary: dict, recorder: RunRecorder):
+    def __init__(self, out_dir: Path, summary: dict, recorder: RunRecorder, figures=()):
         self.out_dir, self.summary, self.recorder = out_dir, summary, recorder
+        self.figures = list(figures)
+
+
+def provenance(scenario: Scenario, command_line: list[str] | None) -> dict:
+    """How a result folder was made: versions, command, scenario (absolute path, hash of its
+    files), resolved parameters."""
+    import hashlib
+    import sys
+
+    from .. import __version__
+    from ..config import read_sumocfg
+
+    files = read_sumocfg(scenario.sumocfg, str(scenario.config_file))
+    paths = [scenario.config_file, scenario.sumocfg] + [p for v in files.values() for p in v]
+    digest = hashlib.sha256()
+    for path in sorted({Path(p).resolve() for p in paths}):
+        digest.update(path.name.encode() + b"\0" + path.read_bytes())
+    try:
+        import libsumo
+
+        sumo_version = getattr(libsumo, "__version__", None) or "unknown"
+    except ImportError:
+        sumo_version = "unknown"
+    return {
+        "versions": {
+            "vc_traci": __version__,
+            "sumo": sumo_version,
+            "python": sys.version.split()[0],
+        },
+        "command_line": list(command_line) if command_line else None,
+        "scenario_path": str(scenario.folder.resolve()),
+        "scenario_sha256": digest.hexdigest(),
+        "scenario_files": [str(Path(p).resolve()) for p in paths],
+        "controller": scenario.controller.as_mapping(),
+        "train": scenario.train.as_dict(),
+        "trains": {k: v.as_dict() for k, v in scenario.trains.items()},
+        "step_length_s": scenario.step_length_s,
+        "end_s": scenario.end_s,
+    }
+
+
+def expected_end_s(scenario: Scenario, api) -> float | None:
+    """When the run should end [s]: the configured end, or earlier when every train has
+    finished its route (last depart + its route at line speed + its dwell times, x 1.2)."""
+    configured = scenario.end_s if scenario.end_s is not None else api.simulation.getEndTime()
+    configured = configured if configured and configured > 0 else None
+    finish = 0.0
+    for info in scenario.vehicles.values():
+        if info.depart is None:
+            continue
+        try:
+            length = sum(api.lane.getLength(f"{e}_0") for e in info.route)
+            speed = min(api.lane.getMaxSpeed(f"{e}_0") for e in info.route)
+        except (api.TraCIException, ValueError):
+            return configured
+        finish = max(finish, info.depart + 1.2 * (length / max(speed, 1.0) + info.dwell_s))
+    if configured is None:
+        return finish or None
+    return min(configured, finish) if finish else configured
 
 
 def run_scenario(
@@ -89,15 +148,28 @@ def run_scenario(
     gui: bool = False,
     progress: bool = True,
     extra_sumo_args=None,
+    plots: bool = False,
+    quit_on_end: bool = False,
+    command_line: list[str] | None = None,
 ) -> RunResult:
-    """Simulate ``scenario``; ``vc=False`` leaves every train to SUMO (the baseline)."""
+    """Simulate ``scenario``; ``vc=False`` leaves every train to SUMO (the baseline).
+
+    ``plots`` draws the run's figures (:func:`analysis.run_plots.plot_run`); ``gui`` runs
+    sumo-gui with the scenario's view settings, its window open at the end unless
+    ``quit_on_end``. ``command_line`` is recorded in summary.json.
+    """
+    if gui:
+        connection.check_display()
     out_dir = Path(out_dir) if out_dir else default_out_dir(scenario, vc)
     sumo_dir = out_dir / "sumo"
     sumo_dir.mkdir(parents=True, exist_ok=True)
     (out_dir / "summary.json").unlink(missing_ok=True)  # a stale one would look finished
     args = sumo_args(scenario, sumo_dir, extra_sumo_args)
     if gui:
-        args += ["--start", "--quit-on-end"]
+        args += ["--start"] + (["--quit-on-end"] if quit_on_end else [])
+        view = scenario.folder / "gui-settings.xml"
+        if view.is_file() and "--gui-settings-file" not in (extra_sumo_args or []):
+            args += ["--gui-settings-file", str(view)]
     with connection.console_silenced(not gui) as console:
         api = connection.start(args, gui)
         wall0 = time.perf_counter()
@@ -107,7 +179,7 @@ def run_scenario(
             listener_id = api.addStepListener(listener)
             recorder = RunRecorder(listener, scenario.trajectory_every_s)
             end = scenario.end_s if scenario.end_s is not None else api.simulation.getEndTime()
-            bar = _progress(end if end and end > 0 else None, progress, console)
+            bar = _progress(expected_end_s(scenario, api), progress, console) if progress else None
             last = 0.0
             while api.simulation.getMinExpectedNumber() > 0:
                 if end and end > 0 and api.simulation.getTime() >= end - 1e-9:
@@ -153,6 +225,9 @@ def run_scenario(
         "scenario": str(scenario.folder),
         "stations": stations,
         "followers": len(scenario.predecessor) if vc else 0,
+        "convoys": {
+            name: list(c) for name, c in zip(scenario.convoy_names, scenario.convoys, strict=True)
+        },
         "min_rbd_margin_m": recorder.min_margin
         if vc and recorder.min_margin < float("inf")
         else None,
@@ -172,12 +247,21 @@ def run_scenario(
         "realtime_factor": sim_s / wall_s if wall_s > 0 else None,
         "step_length_s": scenario.step_length_s,
         "station_policy": scenario.station_policy,
+        "provenance": provenance(scenario, command_line),
     }
+    import shutil
+
+    shutil.copyfile(scenario.config_file, out_dir / "vc.toml")  # how it was configured
     atomic.write_csv(out_dir / "trajectory.csv", recorder.trajectory())
     atomic.write_csv(out_dir / "stations.csv", stops)
     atomic.write_csv(out_dir / "headways.csv", headways)
+    figures = []
+    if plots:
+        from analysis import run_plots
+
+        figures = run_plots.plot_run(out_dir, summary)
     atomic.write_json(out_dir / "summary.json", summary)
-    return RunResult(out_dir, summary, recorder)
+    return RunResult(out_dir, summary, recorder, figures)
 
 
 def _progress(total, enabled: bool, stream=None):
