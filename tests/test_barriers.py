@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from vc_traci import barriers
+from vc_traci.control import barriers
 from vc_traci.control.barriers import ClassK
 from vc_traci.errors import ConfigError
 

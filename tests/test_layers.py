@@ -15,6 +15,7 @@ PKG = Path(__file__).resolve().parents[1] / "vc_traci"
 SUMO_MODULES = {"libsumo", "traci", "sumolib", "sumo"}
 # layer of every module (by its dotted name below vc_traci); higher numbers may import lower.
 LAYERS = {
+    "_version": 0,
     "errors": 0,
     "atomic": 1,
     "outputs": 1,
@@ -34,6 +35,14 @@ def _layer(module: str) -> int:
     return LAYERS[module.split(".")[0]]
 
 
+def _module_or_package(package: str, name: str) -> str:
+    candidate = f"{package}.{name}".strip(".")
+    base = PKG.joinpath(*candidate.split("."))
+    if base.with_suffix(".py").is_file() or base.is_dir():
+        return candidate
+    return package
+
+
 def _imports(path: Path):
     """(absolute module names below vc_traci, third-party top-level names) imported by a file."""
     rel = path.relative_to(PKG).with_suffix("")
@@ -51,12 +60,11 @@ def _imports(path: Path):
             if node.level:
                 base = package[: len(package) - (node.level - 1)]
                 target = ".".join(base + ([node.module] if node.module else []))
-                names = (
-                    [target]
-                    if node.module
-                    else [f"{target}.{a.name}".strip(".") for a in node.names]
-                )
-                inner.update(n for n in names if n)
+                if node.module:
+                    names = [target]
+                else:  # from . import x: x is a module, or a name defined by the package
+                    names = [_module_or_package(target, a.name) for a in node.names]
+                inner.update(n or "__init__" for n in names)
             elif node.module and node.module.split(".")[0] == "vc_traci":
                 inner.add(node.module.split(".", 1)[1] if "." in node.module else "__init__")
             elif node.module:

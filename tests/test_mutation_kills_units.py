@@ -9,7 +9,7 @@ import pandas as pd
 import pytest
 
 from analysis import metrics
-from vc_traci import barriers, discrete_barriers, qp, train
+from vc_traci.control import barriers, discrete_barriers, qp, train
 from vc_traci.control.barriers import ClassK
 from vc_traci.control.channel import DelayEpisode, DelayEpisodes, RandomDelays, T2TChannel
 from vc_traci.control.controller import ControllerParams, FollowerController

@@ -4,7 +4,7 @@ failure degrades only the followers it concerns (issue 8)."""
 import numpy as np
 import pytest
 
-from vc_traci import qp, train
+from vc_traci.control import qp, train
 from vc_traci.control.channel import T2TChannel
 from vc_traci.control.controller import ControllerParams, FollowerController
 from vc_traci.control.follower_step import FollowerStep

@@ -6,7 +6,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
-from vc_traci import barriers, qp, train
+from vc_traci.control import barriers, qp, train
 from vc_traci.control.barriers import ClassK
 from vc_traci.control.controller import ControllerParams, FollowerController
 from vc_traci.control.train import TrainArrays, TrainParams

@@ -92,7 +92,7 @@ def assert_safe(r, context: str = "") -> None:
 def test_the_check_fails_on_a_nan_follower(monkeypatch):
     """The suite's check can fail: a controller that returns NaN for one follower is caught
     (before, NaN followers were dropped by ``np.isfinite(min_margin)``)."""
-    from vc_traci import controller as ctrl_module
+    from vc_traci.control import controller as ctrl_module
 
     real_step = ctrl_module.FollowerController.step
 

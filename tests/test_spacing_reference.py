@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from vc_traci import reference, spacing
+from vc_traci.control import reference, spacing
 
 
 def test_gap_eq4_subtracts_predecessor_length():

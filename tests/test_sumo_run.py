@@ -59,7 +59,7 @@ def test_vc_run_outputs(metro_copy, tmp_path, capsys):
     st = pd.read_csv(out / "stations.csv")
     assert list(st.columns) == ["station", "train", "convoy", "arrival", "departure", "dwell"]
     # Followers dwell because their predecessor dwells: every train of c00 stops at S02.
-    s02 = st[(st.station == "S02") & (st.convoy == "c00.0")]
+    s02 = st[(st.station == "S02") & (st.convoy == "c00")]
     assert set(s02.train) == {"c00.0", "c00.1", "c00.2"}
     assert (s02.dwell > 10).all()
     hw = pd.read_csv(out / "headways.csv")

@@ -4,8 +4,8 @@ import csv
 
 import pytest
 
-from vc_traci import sweep
 from vc_traci.errors import ConfigError
+from vc_traci.studies import sweep
 
 SPEC = """scenario = "{scenario}"
 duration_s = 300.0

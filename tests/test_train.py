@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from vc_traci import train
+from vc_traci.control import train
 from vc_traci.control.train import TrainArrays, TrainParams
 from vc_traci.errors import ConfigError
 

@@ -14,12 +14,7 @@ The public API: ``load_scenario``, ``run_scenario`` and ``VirtualCouplingListene
 first use, so ``import vc_traci`` loads no SUMO).
 """
 
-from importlib import metadata as _metadata
-
-try:
-    __version__ = _metadata.version("vc_traci")
-except _metadata.PackageNotFoundError:  # a source tree that is not installed
-    __version__ = "0.0.0+unknown"
+from ._version import __version__
 
 __all__ = ["VirtualCouplingListener", "load_scenario", "run_scenario", "__version__"]
 

@@ -28,15 +28,10 @@ class OneLineParser(argparse.ArgumentParser):
 
 
 def _version() -> str:
-    from . import __version__
+    from ._version import __version__
+    from .sumo.connection import sumo_version
 
-    try:
-        import libsumo
-
-        sumo = libsumo.__version__ if hasattr(libsumo, "__version__") else "?"
-    except ImportError:
-        sumo = "not installed"
-    return f"vc_traci {__version__} (libsumo {sumo}, Python {sys.version.split()[0]})"
+    return f"vc_traci {__version__} (libsumo {sumo_version()}, Python {sys.version.split()[0]})"
 
 
 def _scenario_path(text: str) -> str:

@@ -24,6 +24,15 @@ def ensure_sumo_home() -> None:
             pass
 
 
+def sumo_version() -> str:
+    """The libsumo version (``unknown`` when it cannot be told)."""
+    try:
+        import libsumo
+    except ImportError:
+        return "not installed"
+    return str(getattr(libsumo, "__version__", None) or "unknown")
+
+
 def sumo_binary(gui: bool = False) -> str:
     import sumolib
 

@@ -89,7 +89,7 @@ def provenance(scenario: Scenario, command_line: list[str] | None) -> dict:
     import hashlib
     import sys
 
-    from .. import __version__
+    from .._version import __version__
     from ..config import read_sumocfg
 
     files = read_sumocfg(scenario.sumocfg, str(scenario.config_file))
@@ -97,16 +97,10 @@ def provenance(scenario: Scenario, command_line: list[str] | None) -> dict:
     digest = hashlib.sha256()
     for path in sorted({Path(p).resolve() for p in paths}):
         digest.update(path.name.encode() + b"\0" + path.read_bytes())
-    try:
-        import libsumo
-
-        sumo_version = getattr(libsumo, "__version__", None) or "unknown"
-    except ImportError:
-        sumo_version = "unknown"
     return {
         "versions": {
             "vc_traci": __version__,
-            "sumo": sumo_version,
+            "sumo": connection.sumo_version(),
             "python": sys.version.split()[0],
         },
         "command_line": list(command_line) if command_line else None,
