@@ -7,7 +7,6 @@ import os
 import stat
 import subprocess
 import sys
-import time
 
 import pytest
 
@@ -69,7 +68,6 @@ def test_runs_from_any_directory_with_a_shipped_scenario_name(tmp_path, monkeypa
 
 def test_gui_without_a_display_fails_fast_with_one_line(metro_copy, tmp_path):
     env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
-    t0 = time.perf_counter()
     proc = subprocess.run(
         [sys.executable, "-m", "vc_traci", "run", str(metro_copy), "--gui", "--out", str(tmp_path)],
         capture_output=True,
@@ -77,8 +75,9 @@ def test_gui_without_a_display_fails_fast_with_one_line(metro_copy, tmp_path):
         env=env,
         timeout=60,
     )
-    elapsed = time.perf_counter() - t0
     assert proc.returncode == 2
     lines = proc.stderr.strip().splitlines()
     assert len(lines) == 1 and "display" in lines[0].lower(), proc.stderr
-    assert elapsed < 5.0  # including the interpreter's start; the check itself is immediate
+    # Refused before SUMO or traci start (no 60 s of "Retrying"): no output folder either.
+    assert "Retrying" not in proc.stdout + proc.stderr
+    assert not (tmp_path / "sumo").exists()
