@@ -23,3 +23,35 @@ TRAJECTORY_COLUMNS = [
 ]
 # SUMO runs add the edge and the position on it [m].
 SUMO_TRAJECTORY_COLUMNS = TRAJECTORY_COLUMNS + ["edge", "lane_pos"]
+
+# Decimals each output column is written with: its physical precision (SI units), so that CSVs
+# carry no float noise (5751.500000000001, 1.31e-20). Times in ms, positions and gaps in mm,
+# speeds and accelerations in 0.1 mm/s and 0.1 mm/s^2, forces in 0.1 N.
+DECIMALS = {
+    "time": 3,
+    "position": 3,
+    "speed": 4,
+    "acceleration": 4,
+    "force": 1,
+    "force_ref": 1,
+    "gap": 3,
+    "safe_gap": 3,
+    "pred_position_rx": 3,
+    "pred_speed_rx": 4,
+    "pred_accel_rx": 4,
+    "lane_pos": 3,
+    "arrival": 3,
+    "departure": 3,
+    "dwell": 3,
+    "headway_s": 3,
+}
+
+
+def rounded(frame):
+    """``frame`` with every known float column rounded to its :data:`DECIMALS` (a copy);
+    -0.0 becomes 0.0."""
+    out = frame.copy()
+    for column, decimals in DECIMALS.items():
+        if column in out.columns and out[column].dtype.kind == "f":
+            out[column] = out[column].round(decimals) + 0.0
+    return out

@@ -10,6 +10,7 @@ from .. import atomic
 from ..control.channel import DelayEpisode, DelayEpisodes
 from ..control.controller import ControllerParams
 from ..control.train import TrainParams
+from ..outputs import rounded
 from ..standalone import LeaderProfile, SimulationResult, simulate_convoys
 
 # Delay case: tau = tau_max = 0.4 s on link 0->1 (link index 0) from t' = 50 s to t'' = 120 s.
@@ -72,7 +73,7 @@ def run_paper(
     for case in cases:
         result = run_case(case, controller, dt_s, duration_s)
         case_dir = out_dir / case
-        atomic.write_csv(case_dir / "trajectory.csv", result.trajectory())
+        atomic.write_csv(case_dir / "trajectory.csv", rounded(result.trajectory()))
         if plots:
             plot_convoy(result.trajectory(), case_dir, title=f"({case})")
         summary = summarize(result)

@@ -249,7 +249,7 @@ def run_fault(scenario_path, fault: str, dt: float, end_s: float | None = None) 
         s = load_scenario(folder)
         s = replace(s, step_length_s=dt, trajectory_every_s=dt, end_s=end_s or s.end_s)
         out = Path(tmp) / "out"
-        summary = run_scenario(s, out, progress=False).summary
+        summary = run_scenario(s, out, progress=False, round_csv=False).summary
         traj = pd.read_csv(out / "trajectory.csv", usecols=["time", "train", "position", "speed"])
         vtype = {v: info.vtype for v, info in s.vehicles.items()}
         trains = {v: s.train_for(vtype[v]) for v in s.convoy_of}

@@ -46,6 +46,19 @@ SPEED_MODE_COMMANDED = (
 )
 VIRTUAL_STOP_MARGIN_M = 1.0  # virtual stopped predecessor: rear d0 + this beyond route end
 SPEED_CURVE_FRACTION = 0.9  # braking curves to lower limits at 0.9 SB: slack for the step
+# Ten well-separated colours (matplotlib's tab10), RGBA 0-255, cycled over convoys.
+CONVOY_COLOURS = (
+    (31, 119, 180, 255),
+    (255, 127, 14, 255),
+    (44, 160, 44, 255),
+    (214, 39, 40, 255),
+    (148, 103, 189, 255),
+    (140, 86, 75, 255),
+    (227, 119, 194, 255),
+    (127, 127, 127, 255),
+    (188, 189, 34, 255),
+    (23, 190, 207, 255),
+)
 ENTRY_TOLERANCE_M = 1e-6  # rounding of departPos sums (fronts d0 apart)
 # SUMO options that would let SUMO teleport a waiting train (a positive value enables them).
 TELEPORT_OPTIONS = (
@@ -92,7 +105,14 @@ class VirtualCouplingListener(StepListener):
         """Followers' ride record: max deceleration, steps beyond SB, max jerk."""
         return self.follower_step.ride
 
-    def __init__(self, api, scenario: Scenario, control: bool = True, delay_model=None):
+    def __init__(
+        self,
+        api,
+        scenario: Scenario,
+        control: bool = True,
+        delay_model=None,
+        colour_convoys: bool = False,
+    ):
         super().__init__()
         self.api = api
         self.scenario = scenario
@@ -109,6 +129,12 @@ class VirtualCouplingListener(StepListener):
         ]
         if control:
             _check_no_teleports(api, str(scenario.sumocfg))
+        # sumo-gui: every train of a convoy in its convoy's colour (the view's "given colour").
+        self._colour_of = {}
+        if colour_convoys:
+            for k, convoy in enumerate(scenario.convoys):
+                for t in convoy:
+                    self._colour_of[t] = CONVOY_COLOURS[k % len(CONVOY_COLOURS)]
         self.predecessor_of = scenario.predecessor
         # A predecessor that has left the network: its last state (position, speed, time).
         self.gone: dict[str, tuple[float, float, float]] = {}
@@ -154,6 +180,8 @@ class VirtualCouplingListener(StepListener):
         edge_start = starts[index] if 0 <= index < len(starts) else 0.0
         self.base_m[vid] = edge_start + api.vehicle.getLanePosition(vid)
         self.max_speed[vid] = api.vehicle.getMaxSpeed(vid)
+        if vid in self._colour_of:
+            api.vehicle.setColor(vid, self._colour_of[vid])
         vtype = api.vehicle.getTypeID(vid)
         self.train_of[vid] = self.scenario.train_for(vtype)
         if self.control and vid in self.predecessor_of:

@@ -15,9 +15,14 @@ from analysis import metrics
 
 from .. import atomic
 from ..config import Scenario
+from ..outputs import rounded
 from . import connection
 from .plugin import TELEPORT_OPTIONS, VirtualCouplingListener
 from .recorder import RunRecorder
+
+
+GUI_DELAY_MS = 100  # sumo-gui's pause per step, so trains can be followed
+GUI_ZOOM = 3000.0  # sumo-gui zoom [%] on the first convoy: about 400 m of line in view
 
 
 def default_out_dir(scenario: Scenario, vc: bool) -> Path:
@@ -120,16 +125,19 @@ def expected_end_s(scenario: Scenario, api) -> float | None:
     finished its route (last depart + its route at line speed + its dwell times, x 1.2)."""
     configured = scenario.end_s if scenario.end_s is not None else api.simulation.getEndTime()
     configured = configured if configured and configured > 0 else None
-    finish = 0.0
+    finish, running_of = 0.0, {}
     for info in scenario.vehicles.values():
         if info.depart is None:
             continue
-        try:
-            length = sum(api.lane.getLength(f"{e}_0") for e in info.route)
-            speed = min(api.lane.getMaxSpeed(f"{e}_0") for e in info.route)
-        except (api.TraCIException, ValueError):
-            return configured
-        finish = max(finish, info.depart + 1.2 * (length / max(speed, 1.0) + info.dwell_s))
+        if info.route not in running_of:
+            try:
+                lanes = [f"{e}_0" for e in info.route]
+                running_of[info.route] = sum(
+                    api.lane.getLength(x) / max(api.lane.getMaxSpeed(x), 1.0) for x in lanes
+                )
+            except (api.TraCIException, ValueError):
+                return configured
+        finish = max(finish, info.depart + 1.2 * (running_of[info.route] + info.dwell_s))
     if configured is None:
         return finish or None
     return min(configured, finish) if finish else configured
@@ -145,12 +153,14 @@ def run_scenario(
     plots: bool = False,
     quit_on_end: bool = False,
     command_line: list[str] | None = None,
+    round_csv: bool = True,
 ) -> RunResult:
     """Simulate ``scenario``; ``vc=False`` leaves every train to SUMO (the baseline).
 
     ``plots`` draws the run's figures (:func:`analysis.run_plots.plot_run`); ``gui`` runs
     sumo-gui with the scenario's view settings, its window open at the end unless
-    ``quit_on_end``. ``command_line`` is recorded in summary.json.
+    ``quit_on_end``. ``command_line`` is recorded in summary.json. CSV values are rounded to
+    their physical precision (:data:`vc_traci.outputs.DECIMALS`) unless ``round_csv`` is False.
     """
     if gui:
         connection.check_display()
@@ -164,21 +174,29 @@ def run_scenario(
         view = scenario.folder / "gui-settings.xml"
         if view.is_file() and "--gui-settings-file" not in (extra_sumo_args or []):
             args += ["--gui-settings-file", str(view)]
+        if "--delay" not in (extra_sumo_args or []):
+            args += ["--delay", str(GUI_DELAY_MS)]  # about real time at 0.1 s steps
     with connection.console_silenced(not gui) as console:
         api = connection.start(args, gui)
         wall0 = time.perf_counter()
         listener_id = None
         try:
-            listener = VirtualCouplingListener(api, scenario, control=vc)
+            listener = VirtualCouplingListener(api, scenario, control=vc, colour_convoys=gui)
             listener_id = api.addStepListener(listener)
             recorder = RunRecorder(listener, scenario.trajectory_every_s)
             end = scenario.end_s if scenario.end_s is not None else api.simulation.getEndTime()
             bar = _progress(expected_end_s(scenario, api), progress, console) if progress else None
             last = 0.0
+            follow = scenario.convoys[0][0] if gui and scenario.convoys else None
             while api.simulation.getMinExpectedNumber() > 0:
                 if end and end > 0 and api.simulation.getTime() >= end - 1e-9:
                     break
                 api.simulationStep()
+                if follow is not None and follow in listener.row_of:
+                    # The view follows the first convoy's leader, zoomed in on its convoy.
+                    api.gui.trackVehicle("View #0", follow)
+                    api.gui.setZoom("View #0", GUI_ZOOM)
+                    follow = None
                 recorder.update()
                 now = listener.time_s
                 if bar is not None and now - last >= 10.0:
@@ -246,9 +264,10 @@ def run_scenario(
     import shutil
 
     shutil.copyfile(scenario.config_file, out_dir / "vc.toml")  # how it was configured
-    atomic.write_csv(out_dir / "trajectory.csv", recorder.trajectory())
-    atomic.write_csv(out_dir / "stations.csv", stops)
-    atomic.write_csv(out_dir / "headways.csv", headways)
+    tidy = rounded if round_csv else (lambda frame: frame)
+    atomic.write_csv(out_dir / "trajectory.csv", tidy(recorder.trajectory()))
+    atomic.write_csv(out_dir / "stations.csv", tidy(stops))
+    atomic.write_csv(out_dir / "headways.csv", tidy(headways))
     figures = []
     if plots:
         from analysis import run_plots
@@ -285,6 +304,7 @@ def format_summary(summary: dict) -> str:
             f"{f(s['min_headway_s'], 9)} {f(s['mean_headway_s'], 10)}"
         )
     m = summary["min_rbd_margin_m"]
+    m = None if m is None else round(m, 3) + 0.0  # no "-0.000 m" for a rounding of -2e-13
     lines.append(
         f"mode {summary['mode']}: followers {summary['followers']}, min RBD margin "
         f"{'-' if m is None else f'{m:.3f} m'}, collisions {summary['collisions']} "
