@@ -20,7 +20,6 @@ from . import connection
 from .plugin import TELEPORT_OPTIONS, VirtualCouplingListener
 from .recorder import RunRecorder
 
-
 GUI_DELAY_MS = 100  # sumo-gui's pause per step, so trains can be followed
 GUI_ZOOM = 3000.0  # sumo-gui zoom [%] on the first convoy: about 400 m of line in view
 
