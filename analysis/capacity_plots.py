@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import matplotlib
@@ -35,28 +34,10 @@ def plot_throughput(table: pd.DataFrame, path: Path) -> Path:
 
 
 def plot_train_graph(run_dir: Path, path: Path, title: str = "") -> Path | None:
-    """Distance along the line vs time for every train, stations as horizontal lines."""
-    traj_file = run_dir / "trajectory.csv"
-    if not traj_file.is_file():
-        return None
-    traj = pd.read_csv(traj_file, usecols=["time", "train", "position"])
-    fig, ax = plt.subplots(figsize=(10, 6))
-    for _, g in traj.groupby("train", sort=False):
-        ax.plot(g["time"] / 60.0, g["position"] / 1000.0, lw=0.6)
-    summary_file = run_dir / "summary.json"
-    if summary_file.is_file():
-        for st in json.loads(summary_file.read_text()).get("stations", []):
-            if st.get("position_m") is not None:
-                y = st["position_m"] / 1000.0
-                ax.axhline(y, color="0.6", lw=0.5, ls=":")
-                ax.text(0, y, st["station"], fontsize=7, va="bottom", color="0.3")
-    ax.set(
-        xlabel="time [min]",
-        ylabel="distance along the line [km]",
-        title=f"Train graph {title}".strip(),
-    )
-    ax.grid(alpha=0.2)
-    return _save(fig, path)
+    """The run's train graph (:func:`analysis.run_plots.plot_train_graph`)."""
+    from .run_plots import plot_train_graph as train_graph
+
+    return train_graph(run_dir, path, title)
 
 
 def plot_comparison(out_dir: str | Path) -> list[Path]:

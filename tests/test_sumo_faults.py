@@ -21,6 +21,14 @@ INVALID = -1073741824.0
 METRO = "sumo_scenarios/metro_line"
 
 
+def _use_discrete(folder):
+    """The straight test track's vc.toml with the discrete formulation."""
+    toml = (folder / "vc.toml").read_text()
+    (folder / "vc.toml").write_text(
+        toml.replace("[controller]\n", '[controller]\nformulation = "discrete"\n')
+    )
+
+
 def _assert_safe(row):
     assert row["collisions"] == 0, row
     assert row["min_rbd_margin_m"] >= -0.01, row
@@ -84,12 +92,7 @@ def test_follower_runs_off_the_end_behind_its_predecessor(straight_scenario, tmp
     without braking beyond SB (before: EB braking to a virtual stop beyond the route end)."""
     d = tmp_path / "straight"
     shutil.copytree(straight_scenario, d)
-    toml = (
-        (d / "vc.toml")
-        .read_text()
-        .replace("[controller]\n", '[controller]\nformulation = "discrete"\n')
-    )
-    (d / "vc.toml").write_text(toml)
+    _use_discrete(d)
     out = tmp_path / "out"
     result = run_scenario(load_scenario(d), out, progress=False)
     s = json.loads((out / "summary.json").read_text())
@@ -216,12 +219,7 @@ def test_followers_leave_when_their_predecessor_arrives_at_rest(straight_scenari
         'id="t.0" type="metro" route="r" depart="0" arrivalPos="3000" arrivalSpeed="0"',
     )
     (d / "straight.rou.xml").write_text(rou)
-    toml = (
-        (d / "vc.toml")
-        .read_text()
-        .replace("[controller]\n", '[controller]\nformulation = "discrete"\n')
-    )
-    (d / "vc.toml").write_text(toml)
+    _use_discrete(d)
     out = tmp_path / "out"
     result = run_scenario(load_scenario(d), out, progress=False)
     s = result.summary
