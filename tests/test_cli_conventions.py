@@ -53,6 +53,14 @@ def test_run_accepts_the_sumocfg_and_writes_provenance_and_figures(metro_copy, t
     assert prov["command_line"][:3] == ["python", "-m", "vc_traci"]
     assert (out / "vc.toml").read_text() == (metro_copy / "vc.toml").read_text()
     assert s["convoys"]["c00"] == ["c00.0", "c00.1", "c00.2"]
+    # python -m analysis draws the same figures again from the saved outputs.
+    from analysis.__main__ import main as analysis_main
+
+    for name in ("train_graph.png", "rbd_margin.png", "throughput.png"):
+        (out / name).unlink()
+    assert analysis_main([str(out)]) == 0
+    for name in ("train_graph.png", "rbd_margin.png", "throughput.png"):
+        assert (out / name).is_file()
     # Output files get the umask's permissions, not mkstemp's 0600.
     umask = os.umask(0)
     os.umask(umask)
