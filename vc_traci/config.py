@@ -791,7 +791,18 @@ def _delays(data: dict, followers: set[str], src: str) -> list[DelaySpec]:
     return delays
 
 
-SHIPPED_SCENARIOS = Path(__file__).resolve().parents[1] / "sumo_scenarios"
+# The scenarios shipped with vc_traci: installed with the package, or in the source tree.
+SHIPPED_SCENARIOS = next(
+    (
+        d
+        for d in (
+            Path(__file__).resolve().parent / "scenarios",
+            Path(__file__).resolve().parents[1] / "sumo_scenarios",
+        )
+        if d.is_dir()
+    ),
+    Path(__file__).resolve().parents[1] / "sumo_scenarios",
+)
 
 
 def find_scenario(path: str | Path) -> Path:
