@@ -21,7 +21,9 @@ LAYERS = {
     "outputs": 1,
     "control": 1,
     "checks": 2,
+    "config_schema": 2,  # the vc.toml schema: data the loader and the README reference share
     "config": 3,
+    "scaffold": 3.5,  # config layer, above the loader it calls (init writes a vc.toml)
     "standalone": 4,
     "sumo": 4,
     "studies": 5,
@@ -90,7 +92,7 @@ def test_imports_only_run_downward(path):
         assert _layer(target) < _layer(me) or me.split(".")[-1] == "__init__", (
             f"{me} (layer {_layer(me)}) imports {target} (layer {_layer(target)})"
         )
-    if _layer(me) <= LAYERS["config"] or me.startswith("standalone"):
+    if _layer(me) < LAYERS["standalone"] or me.startswith("standalone"):
         assert not (outer & SUMO_MODULES), f"{me} imports SUMO: {sorted(outer & SUMO_MODULES)}"
 
 

@@ -256,6 +256,21 @@ def _cmd_safety(args) -> int:
     return 0
 
 
+def _cmd_init(args) -> int:
+    from .scaffold import init_scenario
+
+    result = init_scenario(args.folder, sumocfg=args.sumocfg, force=args.force)
+    print(f"wrote {result.path}: {result.summary()}")
+    return 0
+
+
+def _cmd_config_reference(args) -> int:
+    from .config_schema import reference_markdown
+
+    sys.stdout.write(reference_markdown())
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = OneLineParser(
         prog="python -m vc_traci",
@@ -296,6 +311,15 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(func=_cmd_run)
+
+    p = sub.add_parser("init", help="write a commented vc.toml for a SUMO scenario folder")
+    p.add_argument("folder", help="the scenario folder (with its .sumocfg)")
+    p.add_argument("--sumocfg", help="the .sumocfg to read (default: the folder's only one)")
+    p.add_argument("--force", action="store_true", help="overwrite an existing vc.toml")
+    p.set_defaults(func=_cmd_init)
+
+    p = sub.add_parser("config-reference", help="print the vc.toml reference (markdown)")
+    p.set_defaults(func=_cmd_config_reference)
 
     p = sub.add_parser("compare", help="capacity: fixed block vs moving block vs virtual coupling")
     p.add_argument("scenario", type=_scenario_path, help="scenario folder")

@@ -13,10 +13,11 @@ import math
 import re
 import sys
 import xml.etree.ElementTree as ET
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field
 from pathlib import Path
 
-from . import checks
+from . import checks, config_schema
+from .config_schema import STATION_POLICIES
 from .control.channel import DelayEpisode
 from .control.controller import ControllerParams
 from .control.train import TrainParams, check_follower_pair
@@ -31,22 +32,11 @@ CONFIG_NAME = "vc.toml"
 RAIL_CLASSES = frozenset(
     {"rail", "rail_urban", "rail_electric", "rail_fast", "subway", "tram", "cable_car"}
 )
-_TOP_KEYS = {
-    "sumocfg",
-    "step_length_s",
-    "end_s",
-    "trajectory_every_s",
-    "station_policy",
-    "controller",
-    "train",
-    "trains",
-    "convoys",
-    "t2t",
-}
-_CONVOY_KEYS = {"explicit", "id_pattern", "vtypes"}
-_T2T_KEYS = {"delays"}
-_DELAY_KEYS = {"follower", "start_s", "tau_s", "end_s"}
-STATION_POLICIES = ("convoy", "sequential")
+# The keys each table accepts: the schema's (config_schema.py, also the README's reference).
+_TOP_KEYS = config_schema.names("")
+_CONVOY_KEYS = config_schema.names("convoys")
+_T2T_KEYS = config_schema.names("t2t")
+_DELAY_KEYS = config_schema.names("t2t.delays")
 SUMO_TIME_RESOLUTION_S = 0.001  # SUMO rounds --step-length to whole milliseconds (seen)
 MIN_STEP_S, MAX_STEP_S = 0.001, 5.0
 
@@ -363,6 +353,16 @@ def read_vtypes(
             if dist.get("id"):
                 distributions[dist.get("id")] = str(path)
     return vtypes, distributions
+
+
+def read_vtype_attributes(files: dict[str, list[Path]], roots=None) -> dict[str, dict[str, str]]:
+    """The raw attributes of every <vType> of the route/additional files (id -> attributes)."""
+    out: dict[str, dict[str, str]] = {}
+    for _, root in roots or _route_roots(files):
+        for vt in root.iter("vType"):
+            if vt.get("id"):
+                out[vt.get("id")] = dict(vt.attrib)
+    return out
 
 
 def _route_roots(files: dict[str, list[Path]]) -> list[tuple[Path, ET.Element]]:
@@ -740,14 +740,14 @@ def _check_vtype_physics(
 
 
 def _prevalidate_params(cls, data: dict, prefix: str, source: str) -> None:
-    """Types and magnitudes of a [controller]/[train] table before the dataclass sees them."""
-    kinds = {f.name: f.type for f in fields(cls)}
-    if cls is ControllerParams:
-        kinds["class_k"], kinds["class_k_gain"] = "str", "float"
+    """Keys, types and magnitudes of a [controller]/[train] table before the dataclass sees
+    them; the keys and their types are the schema's."""
+    table = "controller" if cls is ControllerParams else "train"
+    kinds = {k.name: k.type for k in config_schema.keys(table)}
     what = "controller parameter" if cls is ControllerParams else "train parameter"
     checks.check_keys(data, kinds, prefix, source, what)
     for key, value in data.items():
-        if kinds[key] == "str":
+        if kinds[key] == "string":
             checks.string(value, f"{prefix}{key}", source)
         else:
             checks.number(value, f"{prefix}{key}", source)
@@ -852,7 +852,11 @@ def load_scenario(path: str | Path) -> Scenario:
     vtypes, distributions = read_vtypes(files, roots)
 
     step = checks.number(
-        data.get("step_length_s", 0.1), "step_length_s", src, lo=MIN_STEP_S, hi=MAX_STEP_S
+        data.get("step_length_s", config_schema.default("", "step_length_s")),
+        "step_length_s",
+        src,
+        lo=MIN_STEP_S,
+        hi=MAX_STEP_S,
     )
     ms = step / SUMO_TIME_RESOLUTION_S
     if abs(ms - round(ms)) > 1e-6:
@@ -874,7 +878,7 @@ def load_scenario(path: str | Path) -> Scenario:
             src,
         )
     every = checks.number(
-        data.get("trajectory_every_s", 1.0),
+        data.get("trajectory_every_s", config_schema.default("", "trajectory_every_s")),
         "trajectory_every_s",
         src,
         lo=0.0,
@@ -885,7 +889,10 @@ def load_scenario(path: str | Path) -> Scenario:
         raise ConfigError("trajectory_every_s", f"must be >= step_length_s = {step}", src)
 
     policy = checks.string(
-        data.get("station_policy", "convoy"), "station_policy", src, STATION_POLICIES
+        data.get("station_policy", config_schema.default("", "station_policy")),
+        "station_policy",
+        src,
+        STATION_POLICIES,
     )
     for name in ("controller", "train", "trains", "convoys", "t2t"):
         if name in data:
