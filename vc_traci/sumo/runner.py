@@ -203,7 +203,7 @@ def run_scenario(
                     last = now
             sim_s = api.simulation.getTime()
             if bar is not None:
-                bar.total = max(sim_s, 1e-9)  # every vehicle arrived before the configured end
+                bar.total = max(round(sim_s, 1), 1e-9)  # the run's real end
                 bar.update(max(sim_s - last, 0.0))
                 bar.close()
             recorder.finish()
@@ -282,12 +282,14 @@ def _progress(total, enabled: bool, stream=None):
     from tqdm import tqdm
 
     return tqdm(
-        total=total,
+        total=None if total is None else float(round(total)),
         file=stream,
         unit="sim s",
         desc="simulating",
         dynamic_ncols=True,
-        bar_format="{l_bar}{bar}| {n:.0f}/{total_fmt} sim s [{elapsed}<{remaining}]",
+        bar_format="{l_bar}{bar}| {n:.0f}/{total:.0f} sim s [{elapsed}<{remaining}]"
+        if total
+        else "{desc}: {n:.0f} sim s [{elapsed}]",
     )
 
 
