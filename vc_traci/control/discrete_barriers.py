@@ -74,9 +74,3 @@ def speed_bound_to_force(v_next_max_mps, speed_mps, resistance_n, mass_kg, dt_s:
         resistance_n + mass_kg * (v_next_max_mps - speed_mps) / dt_s,
         -np.inf,
     )
-
-
-def margin_m(speed_mps, pred_speed_mps, follower_sb, pred_eb, dt_s: float):
-    """The margin m(v, v_p) the discrete formulation keeps above the RBD [m]."""
-    k_m = (pred_eb - follower_sb) * dt_s / (2.0 * follower_sb)
-    return k_m * speed_mps + np.minimum(pred_eb * dt_s**2 / 2.0, pred_speed_mps**2 / (2 * pred_eb))
