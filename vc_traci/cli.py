@@ -15,12 +15,25 @@ MAX_STEPS = 10_000_000  # a run of more steps than this is refused (memory and t
 PAPER_DURATION_S = 200.0  # paper.run_paper's case length
 
 
+class _DefaultsFormatter(argparse.HelpFormatter):
+    """Shows an option's default in its help unless it has none (None, False) or the help
+    already says it."""
+
+    def _get_help_string(self, action):
+        text = action.help or ""
+        if "default" in text or action.default in (None, False, argparse.SUPPRESS):
+            return text
+        if action.option_strings or action.nargs in ("?", "*"):
+            return text + " (default: %(default)s)"
+        return text
+
+
 class OneLineParser(argparse.ArgumentParser):
     """argparse, but a usage error is one line ``error: <prog>: <message>`` and exit code 2,
     and every ``--help`` shows the defaults."""
 
     def __init__(self, *args, **kwargs):
-        kwargs.setdefault("formatter_class", argparse.ArgumentDefaultsHelpFormatter)
+        kwargs.setdefault("formatter_class", _DefaultsFormatter)
         super().__init__(*args, **kwargs)
 
     def error(self, message: str):
