@@ -89,3 +89,25 @@ def test_gui_without_a_display_fails_fast_with_one_line(metro_copy, tmp_path):
     # Refused before SUMO or traci start (no 60 s of "Retrying"): no output folder either.
     assert "Retrying" not in proc.stdout + proc.stderr
     assert not (tmp_path / "sumo").exists()
+
+
+@pytest.mark.parametrize(
+    "sumo_args, says",
+    [("--step-length 0.2", "step_length_s"), ('--bogus "x', "closing quotation")],
+)
+def test_bad_sumo_args_are_one_line(sumo_args, says, tmp_path, capsys):
+    code = main(
+        ["run", "metro_line", "--end", "10", "--out", str(tmp_path), "--sumo-args", sumo_args]
+    )
+    assert code == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and says in err[0], err
+    assert not (tmp_path / "summary.json").exists()
+
+
+def test_sumo_args_reach_sumo(tmp_path):
+    fcd = tmp_path / "fcd.xml"
+    out = tmp_path / "out"
+    args = ["run", "metro_line", "--end", "20", "--out", str(out), "--no-plots", "--seed", "3"]
+    assert main([*args, "--sumo-args", f"--fcd-output {fcd}"]) == 0
+    assert fcd.is_file() and "<fcd-export" in fcd.read_text()

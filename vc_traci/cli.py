@@ -47,6 +47,16 @@ def _version() -> str:
     return f"vc_traci {__version__} (libsumo {sumo_version()}, Python {sys.version.split()[0]})"
 
 
+def _shell_words(text: str) -> list[str]:
+    """``--sumo-args "..."``: split like a shell does."""
+    import shlex
+
+    try:
+        return shlex.split(text)
+    except ValueError as err:
+        raise argparse.ArgumentTypeError(f"{err} in {text!r}") from None
+
+
 def _scenario_path(text: str) -> str:
     """A scenario path as given, else one shipped with vc_traci (``metro_line`` or
     ``sumo_scenarios/metro_line`` from any directory)."""
@@ -161,12 +171,11 @@ def _cmd_run(args) -> int:
         _check_out(default_out_dir(scenario, not args.no_vc))
     else:
         _check_out(args.out)
-    import shlex
     from dataclasses import replace
 
     if args.end is not None:
         scenario = replace(scenario, end_s=args.end)
-    extra = shlex.split(args.sumo_args) if args.sumo_args else []
+    extra = list(args.sumo_args or [])
     if args.seed is not None:
         extra += ["--seed", str(args.seed)]
     result = run_scenario(
@@ -313,6 +322,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=_number(int, 0, 2**31 - 1), help="SUMO's random seed")
     p.add_argument(
         "--sumo-args",
+        type=_shell_words,
         metavar='"ARGS"',
         help='more SUMO options, e.g. "--fcd-output fcd.xml --no-warnings" (FCD: replay in '
         "sumo-gui)",

@@ -15,6 +15,7 @@ from analysis import metrics
 
 from .. import atomic
 from ..config import Scenario
+from ..errors import ConfigError
 from ..outputs import rounded
 from . import connection
 from .plugin import TELEPORT_OPTIONS, VirtualCouplingListener
@@ -27,6 +28,19 @@ GUI_ZOOM = 3000.0  # sumo-gui zoom [%] on the first convoy: about 400 m of line 
 def default_out_dir(scenario: Scenario, vc: bool) -> Path:
     stamp = datetime.now().strftime("%Y%m%d-%H%M%S")
     return Path("runs") / f"{scenario.folder.name}-{stamp}{'' if vc else '-novc'}"
+
+
+# Options vc_traci gives SUMO itself, and where to change them instead.
+MANAGED_OPTIONS = {
+    "-c": "the scenario's sumocfg",
+    "--configuration-file": "the scenario's sumocfg",
+    "--step-length": "vc.toml's step_length_s",
+    "--end": "--end or vc.toml's end_s",
+    "--stop-output": "written to sumo/stops.xml",
+    "--collision-output": "written to sumo/collisions.xml",
+    "--message-log": "written to sumo/sumo.log",
+    "--error-log": "written to sumo/sumo.log",
+}
 
 
 def sumo_args(scenario: Scenario, sumo_dir: Path, extra: list[str] | None = None) -> list[str]:
@@ -51,6 +65,13 @@ def sumo_args(scenario: Scenario, sumo_dir: Path, extra: list[str] | None = None
     if scenario.end_s is not None:
         args += ["--end", repr(scenario.end_s)]
     extra = list(extra or [])
+    for given in extra:
+        if given in MANAGED_OPTIONS:
+            raise ConfigError(
+                "--sumo-args",
+                f"{given} is set by vc_traci ({MANAGED_OPTIONS[given]}); SUMO refuses an "
+                "option given twice",
+            )
     for option in TELEPORT_OPTIONS:
         if f"--{option}" not in extra:
             # VC followers must never be teleported (a follower waiting behind a long dwell
