@@ -96,9 +96,12 @@ def test_gui_without_a_display_fails_fast_with_one_line(metro_copy, tmp_path):
     [("--step-length 0.2", "step_length_s"), ('--bogus "x', "closing quotation")],
 )
 def test_bad_sumo_args_are_one_line(sumo_args, says, tmp_path, capsys):
-    code = main(
-        ["run", "metro_line", "--end", "10", "--out", str(tmp_path), "--sumo-args", sumo_args]
-    )
+    try:
+        code = main(
+            ["run", "metro_line", "--end", "10", "--out", str(tmp_path), "--sumo-args", sumo_args]
+        )
+    except SystemExit as exit_:  # argparse's own usage errors
+        code = exit_.code
     assert code == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and says in err[0], err
