@@ -217,35 +217,26 @@ class FollowerController:
             ub_rbd, ub_standstill = self._discrete_bounds(
                 position_m, speed_mps, pred_position_m, pred_speed_mps, r, dt_s
             )
-            sol = self.backend.solve(
-                force_ref, force_min, force_max, ub_rbd, ub_standstill, f.mass_kg
+        else:
+            ub_rbd, _, _ = barriers.rbd_barrier_bound(
+                b1,
+                speed_mps,
+                r,
+                f.mass_kg,
+                f.service_brake,
+                pred_speed_mps,
+                pred_accel_mps2,
+                self.pred_emergency_brake,
+                p.class_k,
             )
-            force = self._infeasible_force(
-                sol, force_ref, force_min, force_max, ub_rbd, ub_standstill, r
+            ub_standstill = barriers.standstill_barrier_bound(
+                b2, speed_mps, r, f.mass_kg, pred_speed_mps, pred_accel_mps2, p.class_k
             )
-            force, feasible = _finite_force(force, sol.feasible, force_min, f)
-            return ControlOutput(force, force_ref, feasible, ub_rbd, ub_standstill, r, deviation)
-        ub_rbd, _, _ = barriers.rbd_barrier_bound(
-            b1,
-            speed_mps,
-            r,
-            f.mass_kg,
-            f.service_brake,
-            pred_speed_mps,
-            pred_accel_mps2,
-            self.pred_emergency_brake,
-            p.class_k,
-        )
-        ub_standstill = barriers.standstill_barrier_bound(
-            b2, speed_mps, r, f.mass_kg, pred_speed_mps, pred_accel_mps2, p.class_k
-        )
-        sol = self.backend.solve(
-            force_ref, self.force_min_n, force_max, ub_rbd, ub_standstill, f.mass_kg
-        )
+        sol = self.backend.solve(force_ref, force_min, force_max, ub_rbd, ub_standstill, f.mass_kg)
         force = self._infeasible_force(
-            sol, force_ref, self.force_min_n, force_max, ub_rbd, ub_standstill, r
+            sol, force_ref, force_min, force_max, ub_rbd, ub_standstill, r
         )
-        force, feasible = _finite_force(force, sol.feasible, self.force_min_n, f)
+        force, feasible = _finite_force(force, sol.feasible, force_min, f)
         return ControlOutput(force, force_ref, feasible, ub_rbd, ub_standstill, r, deviation)
 
     def _infeasible_force(self, sol, force_ref, force_min, force_max, ub_rbd, ub_standstill, r):
