@@ -257,9 +257,8 @@ class VirtualCouplingListener(StepListener):
         self.has_left = np.isfinite(self.gone_state[0])
         # Heterogeneous convoys: every follower and predecessor has its own vType's physics.
         self.follower_params = train.TrainArrays.stack([self.train_of[f] for f in self.followers])
-        preds = pred_train
-        self.pred_length_m = np.array([t.length_m for t in preds], dtype=float)
-        self.pred_emergency_brake = np.array([t.emergency_brake for t in preds], dtype=float)
+        self.pred_length_m = np.array([t.length_m for t in pred_train], dtype=float)
+        self.pred_emergency_brake = np.array([t.emergency_brake for t in pred_train], dtype=float)
         self.controller.set_followers(
             self.follower_params, self.pred_length_m, self.pred_emergency_brake
         )
@@ -357,7 +356,6 @@ class VirtualCouplingListener(StepListener):
         invalid = (speed == INVALID) | (distance == INVALID) | (accel == INVALID)
         if invalid.any():
             speed[invalid] = distance[invalid] = accel[invalid] = np.nan
-        self.in_transit = invalid
         self.speed, self.position, self.accel = speed, self.base + distance, accel
 
     def predecessor_state(self):
