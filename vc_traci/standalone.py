@@ -172,7 +172,7 @@ def simulate_convoys(
             v[leaders], trains.take(leaders)
         )
         v_new = np.empty(n)
-        v_new[leaders] = np.maximum(v[leaders] + accel_cmd[leaders] * dt_s, 0.0)  # (1), Euler
+        v_new[leaders] = train.next_speed(v[leaders], accel_cmd[leaders], dt_s)  # (1)
         v_new[followers] = res.speed_next_mps
         p_new, a_real = p + v_new * dt_s, (v_new - v) / dt_s
 

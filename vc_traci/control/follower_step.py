@@ -107,7 +107,7 @@ class FollowerStep:
             age_s=t_s - rx.sent_s,
         )
         accel_cmd = train.acceleration(out.force_n, speed_mps, self.controller.followers)
-        v_next = np.maximum(speed_mps + accel_cmd * dt, 0.0)  # (1), SUMO's Euler update
+        v_next = train.next_speed(speed_mps, accel_cmd, dt)  # (1), SUMO's Euler update
         accel = (v_next - speed_mps) / dt
         self.ride.update(accel, self.controller.followers.service_brake, dt)
         self.infeasible_steps += int(np.count_nonzero(~out.feasible))

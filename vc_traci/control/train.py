@@ -157,11 +157,17 @@ def acceleration(force_n, speed_mps, trains: TrainArrays):
     return (force_n - resistance(speed_mps, trains)) / trains.mass_kg
 
 
+def next_speed(speed_mps, accel_mps2, dt_s: float):
+    """The speed after one Euler step of (1): v_new = max(v + a dt, 0) (a train does not roll
+    backwards) [m/s]. NaN stays NaN."""
+    return np.maximum(speed_mps + accel_mps2 * dt_s, 0.0)
+
+
 def euler_step(position_m, speed_mps, accel_mps2, dt_s: float):
     """One semi-implicit Euler step exactly as SUMO updates a vehicle.
 
-    v_new = max(v + a dt, 0) (a train does not roll backwards), x_new = x + v_new dt.
+    v_new = :func:`next_speed`, x_new = x + v_new dt.
     Returns (x_new, v_new, realised acceleration (v_new - v) / dt).
     """
-    v_new = np.maximum(speed_mps + accel_mps2 * dt_s, 0.0)
+    v_new = next_speed(speed_mps, accel_mps2, dt_s)
     return position_m + v_new * dt_s, v_new, (v_new - speed_mps) / dt_s
