@@ -169,6 +169,13 @@ def plausible(position_m, speed_mps, accel_mps2) -> np.ndarray:
         )
 
 
+def _no_packets(*shape: int) -> np.ndarray:
+    """Packet slots (p, v, a, sent) holding nothing: NaN states, sent at -inf."""
+    slots = np.full((4, *shape), np.nan)
+    slots[3] = -np.inf
+    return slots
+
+
 class T2TChannel:
     """Batched FIFO channels for ``n_links`` predecessor->follower links.
 
@@ -193,16 +200,15 @@ class T2TChannel:
         self.stale_after_s = 0.5 * dt_s if stale_after_s is None else float(stale_after_s)
         self.n_links = 0
         self._set_capacity()
-        self._buf = np.zeros((4, self.capacity, 0))  # p, v, a, sent of queued packets
+        self._buf = _no_packets(self.capacity, 0)  # p, v, a, sent of queued packets
         self._deliver = np.full((self.capacity, 0), np.inf)
         self._sends = 0  # send steps so far (thinning counter)
         self._head = 0  # next ring row
         self._in_flight_until = -np.inf  # latest delivery time of a queued packet
-        self._current = np.zeros((4, 0))  # this step's packets
+        self._current = _no_packets(0)  # this step's packets
         self._current_due = np.zeros(0, dtype=bool)  # ... delivered at once
         self._all_due = False
-        self._held = np.full((4, 0), np.nan)
-        self._held[3] = -np.inf
+        self._held = _no_packets(0)  # the freshest packet each follower holds
         self.resize(np.arange(0), n_links)
 
     def _set_capacity(self) -> None:
@@ -210,7 +216,7 @@ class T2TChannel:
         need = math.floor(max_delay / self.dt_s + _TIME_EPS) + 2 if math.isfinite(max_delay) else 0
         self.capacity = int(min(max(need, 2), MAX_RING_ROWS))
         # Queue every ``thin``-th send step, so that capacity * thin steps cover the delay.
-        self.thin = max(1, math.ceil(need / MAX_RING_ROWS)) if need > MAX_RING_ROWS else 1
+        self.thin = max(1, math.ceil(need / MAX_RING_ROWS))
 
     def set_delays(self, delays) -> None:
         """Replace the delay model (queued packets keep their delivery times)."""
@@ -218,10 +224,8 @@ class T2TChannel:
         self.delays = delays
         self._set_capacity()
         if self.capacity != old:
-            n = self.n_links
-            buf = np.zeros((4, self.capacity, n))
-            buf[3] = -np.inf
-            deliver = np.full((self.capacity, n), np.inf)
+            buf = _no_packets(self.capacity, self.n_links)
+            deliver = np.full((self.capacity, self.n_links), np.inf)
             keep = min(old, self.capacity)
             rows = [(self._head - 1 - i) % old for i in range(keep)][::-1]
             buf[:, :keep] = self._buf[:, rows]
@@ -231,18 +235,12 @@ class T2TChannel:
     def resize(self, keep: np.ndarray, n_new: int) -> None:
         """Keep the links ``keep`` (in that order) and append ``n_new`` empty ones."""
         keep = np.asarray(keep, dtype=int)
-        buf = np.zeros((4, self.capacity, n_new))
-        buf[3] = -np.inf
-        self._buf = np.concatenate([self._buf[:, :, keep], buf], axis=2)
+        self._buf = np.concatenate([self._buf[:, :, keep], _no_packets(self.capacity, n_new)], 2)
         self._deliver = np.concatenate(
             [self._deliver[:, keep], np.full((self.capacity, n_new), np.inf)], axis=1
         )
-        held = np.full((4, n_new), np.nan)
-        held[3] = -np.inf
-        self._held = np.concatenate([self._held[:, keep], held], axis=1)
-        current = np.full((4, n_new), np.nan)
-        current[3] = -np.inf
-        self._current = np.concatenate([self._current[:, keep], current], axis=1)
+        self._held = np.concatenate([self._held[:, keep], _no_packets(n_new)], axis=1)
+        self._current = np.concatenate([self._current[:, keep], _no_packets(n_new)], axis=1)
         self._current_due = np.concatenate([self._current_due[keep], np.zeros(n_new, bool)])
         self._all_due = False  # the new links have no packet of this step
         self.n_links = len(keep) + n_new
