@@ -6,10 +6,24 @@ Inputs are plain tables (pandas), so they work on any saved run folder and on ha
 - passes: ``station, train, time`` [s] -- the front passing the platform's end (departure side)
 
 Definitions (SI, seconds):
-- headway_s: time between consecutive trains' fronts passing the same station's platform end;
-- trains_per_h: ``3600 (n - 1) / (t_last - t_first)`` over the n passes at a station, the mean
-  rate between the first and the last train (the saturation rate when the line is saturated);
-- convoys_per_h: the same over the first train of each convoy.
+
+- headway_s: time between consecutive trains' fronts passing the same station's platform end.
+  ``kind`` splits them: ``within`` (two trains of one convoy) and ``between`` (the last train
+  of one convoy to the first of the next). The *convoy headway* is leader to leader.
+- Measurement window: rates count passes in ``[warmup_s, end_s]`` only, cut to whole convoy
+  cycles: from the first convoy leader passing at or after ``warmup_s`` to the last convoy
+  leader passing at or before ``end_s``. The counted passes are the trains of the convoys whose
+  leader passed in ``[start, end)``, so every cycle is counted once with all its trains:
+
+      trains_per_h = 3600 * passes / window_s,   convoys_per_h = 3600 * convoys / window_s
+
+  For independent trains (every train its own convoy) this is ``3600 (n - 1) / (t_n - t_1)``.
+  The old estimator ``3600 (n - 1) / (t_last - t_first)`` over all trains is biased for convoy
+  traffic: it spans k cycles but counts the k n_c - 1 intervals of k convoys of n_c trains
+  (metro_line: 38.0 trains/h for a timetable of 36). A rate from fewer than ``min_passes``
+  passes is flagged (``reliable`` false): it is reported but not plotted as a bar.
+- Line capacity: the bottleneck station's rate, i.e. the lowest trains_per_h among the
+  reliable stations (:func:`line_capacity`).
 """
 
 from __future__ import annotations
@@ -18,7 +32,8 @@ import numpy as np
 import pandas as pd
 
 STATION_COLUMNS = ["station", "train", "convoy", "arrival", "departure", "dwell"]
-HEADWAY_COLUMNS = ["station", "train", "predecessor", "headway_s"]
+HEADWAY_COLUMNS = ["station", "train", "predecessor", "headway_s", "kind"]
+MIN_PASSES = 10  # fewer passes than this in the window: the rate is flagged, not plotted
 
 
 def station_table(stops: pd.DataFrame, convoy_of: dict[str, str]) -> pd.DataFrame:
@@ -33,13 +48,26 @@ def station_table(stops: pd.DataFrame, convoy_of: dict[str, str]) -> pd.DataFram
     )
 
 
-def headway_table(passes: pd.DataFrame) -> pd.DataFrame:
-    """One row per pass that has a predecessor at the same station."""
+def headway_table(passes: pd.DataFrame, convoy_of: dict[str, str] | None = None) -> pd.DataFrame:
+    """One row per pass that has a predecessor at the same station; ``kind`` is ``within``
+    when both trains belong to one convoy, else ``between``."""
+    convoy_of = convoy_of or {}
     rows = []
     for station, g in passes.sort_values("time", kind="stable").groupby("station", sort=False):
         trains, times = g["train"].tolist(), g["time"].to_numpy()
         for i in range(1, len(g)):
-            rows.append((station, trains[i], trains[i - 1], float(times[i] - times[i - 1])))
+            same = convoy_of.get(trains[i], trains[i]) == convoy_of.get(
+                trains[i - 1], trains[i - 1]
+            )
+            rows.append(
+                (
+                    station,
+                    trains[i],
+                    trains[i - 1],
+                    float(times[i] - times[i - 1]),
+                    "within" if same else "between",
+                )
+            )
     return pd.DataFrame(rows, columns=HEADWAY_COLUMNS)
 
 
@@ -51,32 +79,138 @@ def rate_per_h(times) -> float:
     return 3600.0 * (len(times) - 1) / (times[-1] - times[0])
 
 
+def windowed_rates(
+    times, convoys, warmup_s: float = 0.0, end_s: float = float("inf")
+) -> dict[str, float]:
+    """Trains/h and convoys/h of one station's passes in a window cut to whole convoy cycles.
+
+    ``times`` [s] and ``convoys`` (the convoy of each pass) are parallel sequences. Returns
+    ``trains_per_h, convoys_per_h, passes, convoys, window_start_s, window_end_s, window_s``
+    (NaN rates and a zero window with fewer than two convoy leaders in the window).
+    """
+    df = pd.DataFrame({"time": np.asarray(times, dtype=float), "convoy": list(convoys)})
+    first = df.groupby("convoy", sort=False)["time"].min().sort_values()
+    leaders = first[(first >= warmup_s) & (first <= end_s)]
+    out = {
+        "trains_per_h": float("nan"),
+        "convoys_per_h": float("nan"),
+        "passes": 0,
+        "convoys": 0,
+        "window_start_s": float("nan"),
+        "window_end_s": float("nan"),
+        "window_s": 0.0,
+    }
+    if len(leaders) < 2 or leaders.iloc[-1] <= leaders.iloc[0]:
+        return out
+    start, end = float(leaders.iloc[0]), float(leaders.iloc[-1])
+    counted = leaders.index[:-1]  # the convoys whose leader passed in [start, end)
+    passes = int(df["convoy"].isin(counted).sum())
+    window = end - start
+    out.update(
+        trains_per_h=3600.0 * passes / window,
+        convoys_per_h=3600.0 * len(counted) / window,
+        passes=passes,
+        convoys=len(counted),
+        window_start_s=start,
+        window_end_s=end,
+        window_s=window,
+    )
+    return out
+
+
 def station_summary(
-    passes: pd.DataFrame, convoy_of: dict[str, str], station_order: list[str] | None = None
+    passes: pd.DataFrame,
+    convoy_of: dict[str, str],
+    station_order: list[str] | None = None,
+    warmup_s: float = 0.0,
+    end_s: float = float("inf"),
+    min_passes: int = MIN_PASSES,
 ) -> list[dict]:
-    """Per station: trains_per_h, convoys_per_h, min_headway_s, mean_headway_s."""
-    headways = headway_table(passes)
+    """Per station: windowed rates (:func:`windowed_rates`) with the passes and window that
+    gave them, ``reliable`` (at least ``min_passes`` passes), and headways in the window:
+    ``min_headway_s`` and ``mean_headway_s`` over all consecutive passes, split into
+    ``mean_within_convoy_headway_s`` and ``mean_between_convoy_headway_s``, and the leader to
+    leader ``mean_convoy_headway_s``."""
+    headways = headway_table(passes, convoy_of)
     order = list(station_order) if station_order else sorted(passes["station"].unique())
+    times_by_station = passes.groupby("station")
+    hw_by_station = headways.groupby("station")
     out = []
     for station in order:
-        p = passes[passes["station"] == station].sort_values("time")
-        h = headways.loc[headways["station"] == station, "headway_s"]
-        convoy_first = (
-            p.assign(convoy=[convoy_of.get(t, t) for t in p["train"]])
-            .groupby("convoy")["time"]
-            .min()
+        p = (
+            times_by_station.get_group(station)
+            if station in times_by_station.groups
+            else passes.iloc[:0]
         )
+        convoys = [convoy_of.get(t, t) for t in p["train"]]
+        r = windowed_rates(p["time"], convoys, warmup_s, end_s)
+        h = hw_by_station.get_group(station) if station in hw_by_station.groups else headways[:0]
+        t_of = dict(zip(p["train"], p["time"], strict=True))
+        # Headways whose later pass lies in the window (all of them without a window).
+        lo = r["window_start_s"] if r["passes"] else warmup_s
+        hi = r["window_end_s"] if r["passes"] else end_s
+        t_h = h["train"].map(t_of)
+        h = h[(t_h >= lo) & (t_h <= hi)]
+        leaders = np.sort(pd.Series(p["time"].to_numpy()).groupby(convoys).min().to_numpy())
+        leaders = leaders[(leaders >= lo) & (leaders <= hi)]
         out.append(
             {
                 "station": station,
-                "trains_per_h": _finite(rate_per_h(p["time"])),
-                "convoys_per_h": _finite(rate_per_h(convoy_first.to_numpy())),
-                "min_headway_s": _finite(h.min() if len(h) else float("nan")),
-                "mean_headway_s": _finite(h.mean() if len(h) else float("nan")),
+                "trains_per_h": _finite(r["trains_per_h"]),
+                "convoys_per_h": _finite(r["convoys_per_h"]),
+                "passes": r["passes"],
+                "convoys": r["convoys"],
+                "window_start_s": _finite(r["window_start_s"]),
+                "window_s": r["window_s"],
+                "reliable": bool(r["passes"] >= min_passes),
+                "min_headway_s": _stat(h["headway_s"], np.min),
+                "mean_headway_s": _stat(h["headway_s"]),
+                "mean_within_convoy_headway_s": _stat(h.loc[h["kind"] == "within", "headway_s"]),
+                "mean_between_convoy_headway_s": _stat(h.loc[h["kind"] == "between", "headway_s"]),
+                "mean_convoy_headway_s": _stat(np.diff(leaders)),
                 "trains": int(len(p)),
             }
         )
     return out
+
+
+def line_capacity(stations: list[dict]) -> dict:
+    """The bottleneck: the station with the lowest trains_per_h among the reliable ones (all
+    stations with a rate when none is reliable; then ``reliable`` is false)."""
+    rated = [s for s in stations if s.get("trains_per_h") is not None]
+    pool = [s for s in rated if s.get("reliable")] or rated
+    if not pool:
+        return {
+            "bottleneck_station": None,
+            "trains_per_h": None,
+            "convoys_per_h": None,
+            "passes": 0,
+            "window_s": 0.0,
+            "reliable": False,
+        }
+    b = min(pool, key=lambda s: s["trains_per_h"])
+    return {
+        "bottleneck_station": b["station"],
+        "trains_per_h": b["trains_per_h"],
+        "convoys_per_h": b["convoys_per_h"],
+        "passes": b["passes"],
+        "window_s": b["window_s"],
+        "reliable": bool(b.get("reliable")),
+    }
+
+
+def warmup_from_passes(passes: pd.DataFrame, station_order: list[str]) -> float:
+    """Warm-up of a saturated run [s]: the first pass at the last station, when the line is
+    first occupied end to end (0 without passes there)."""
+    if not station_order:
+        return 0.0
+    last = passes.loc[passes["station"] == station_order[-1], "time"]
+    return float(last.min()) if len(last) else 0.0
+
+
+def _stat(values, how=np.mean) -> float | None:
+    values = np.asarray(values, dtype=float)
+    return _finite(how(values)) if values.size else None
 
 
 def _finite(x) -> float | None:

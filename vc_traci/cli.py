@@ -219,22 +219,43 @@ def _cmd_bench_run(args) -> int:
 
 
 def _cmd_compare(args) -> int:
-    from .studies.capacity import compare, ratio_table
+    from .studies.compare import compare, ratio_table
 
-    policies = ("convoy", "sequential") if args.policy == "both" else (args.policy,)
+    platforms = ("train", "convoy") if args.platforms == "both" else (args.platforms,)
     _check_out(args.out)
     table = compare(
         args.scenario,
         args.out,
-        n_convoys=args.convoys,
-        duration_s=args.duration,
-        policies=policies,
-        progress=not args.no_progress,
+        platforms=platforms,
+        sizes=args.sizes,
+        min_passes=args.passes,
+        warmup_s=args.warmup,
         vc_signalling=args.vc_signalling,
+        workers=args.workers,
+        progress=not args.no_progress,
     )
     print(ratio_table(table))
-    print(f"outputs in {args.out} (comparison.csv, throughput.png, train_graph_<mode>.png)")
+    print(
+        f"outputs in {args.out} (comparison.csv, stations_by_mode.csv, throughput_<platforms>.png, "
+        "train_graph_<platforms>_<mode>.png"
+        + (", capacity_curve.png/.csv)" if len(args.sizes or [0]) > 1 else ")")
+    )
     return 0
+
+
+def _sizes(text: str) -> list[int]:
+    """Convoy sizes: ``3``, ``1,2,4`` or ``1-6``."""
+    try:
+        if "-" in text:
+            lo, hi = (int(x) for x in text.split("-", 1))
+            sizes = list(range(lo, hi + 1))
+        else:
+            sizes = [int(x) for x in text.split(",")]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected e.g. 3, 1,2,4 or 1-6, got {text!r}") from None
+    if not sizes or any(not 1 <= s <= 20 for s in sizes):
+        raise argparse.ArgumentTypeError(f"convoy sizes must be in 1..20, got {text!r}")
+    return sizes
 
 
 def _cmd_sweep(args) -> int:
@@ -348,19 +369,30 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("scenario", type=_scenario_path, help="scenario folder")
     p.add_argument("--out", required=True, help="output folder")
     p.add_argument(
-        "--convoys", type=_number(int, 1, 10_000), default=40, help="convoys queued at the origin"
-    )
-    p.add_argument(
-        "--duration",
-        type=_number(float, 0.0, 1e6, lo_open=True),
-        default=3600.0,
-        help="saturated period [s]",
-    )
-    p.add_argument(
-        "--policy",
-        choices=("convoy", "sequential", "both"),
+        "--platforms",
+        choices=("train", "convoy", "both"),
         default="both",
-        help="station policy of the VC convoys",
+        help="platform rule shared by every mode: one train long (VC dwells train by train) "
+        "or one convoy long (VC dwells convoy by convoy, moving block queues trains)",
+    )
+    p.add_argument(
+        "--sizes",
+        type=_sizes,
+        default=None,
+        help="VC convoy sizes, e.g. 3, 1,2,4 or 1-6 (more than one: the capacity curve; "
+        "default: the scenario's)",
+    )
+    p.add_argument(
+        "--passes",
+        type=_number(int, 2, 100_000),
+        default=30,
+        help="passes every station must have after the warm-up (the demand grows until it has)",
+    )
+    p.add_argument(
+        "--warmup",
+        type=_number(float, 0.0, 1e6),
+        default=None,
+        help="warm-up [s] (default: detected, the first pass at the last station)",
     )
     p.add_argument(
         "--vc-signalling",
@@ -368,6 +400,7 @@ def build_parser() -> argparse.ArgumentParser:
         default="fixed_block",
         help="signalling between VC convoys (fixed_block: the line's blocks)",
     )
+    p.add_argument("--workers", type=_number(int, 1, 256), default=2, help="runs in parallel")
     p.add_argument("--no-progress", action="store_true")
     p.set_defaults(func=_cmd_compare)
 

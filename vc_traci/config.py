@@ -102,6 +102,7 @@ class VehicleInfo:
     depart_edge: str | None = None
     insertion_checks: str | None = None
     dwell_s: float = 0.0  # sum of its stops' durations (for the expected end of a run)
+    stops: tuple[str, ...] = ()  # the stopping places of its <stop>s, in order
 
 
 @dataclass(frozen=True)
@@ -417,6 +418,11 @@ def read_vehicles(files: dict[str, list[Path]], roots=None) -> dict[str, Vehicle
                     "insertion_checks": v.get("insertionChecks"),
                     "dwell_s": sum(
                         parse_time(stop.get("duration")) or 0.0 for stop in v.findall("stop")
+                    ),
+                    "stops": tuple(
+                        s.get("busStop") or s.get("trainStop")
+                        for s in v.findall("stop")
+                        if s.get("busStop") or s.get("trainStop")
                     ),
                 }
                 if tag != "flow":
@@ -739,6 +745,41 @@ def _check_vtype_physics(
                 )
 
 
+def read_platforms(roots) -> dict[str, tuple[float, str]]:
+    """Length [m] and file of every trainStop/busStop with explicit ``startPos`` and ``endPos``
+    (a platform whose length comes from its lane is not checked)."""
+    out = {}
+    for path, root in roots:
+        for stop in root:
+            if stop.tag in ("trainStop", "busStop") and stop.get("id"):
+                start, end = (
+                    _number_or_none(stop.get("startPos")),
+                    _number_or_none(stop.get("endPos")),
+                )
+                if start is not None and end is not None and start >= 0 <= end:
+                    out[stop.get("id")] = (end - start, str(path))
+    return out
+
+
+def _check_platforms(convoys, vehicles, trains, train, d0_m: float, platforms, src) -> None:
+    """Station policy ``convoy``: the whole convoy, standing d0 apart, fits every platform its
+    leader stops at."""
+    for i, c in enumerate(convoys):
+        lengths = [trains.get(vehicles[t].vtype, train).length_m for t in c]
+        need = sum(lengths) + (len(c) - 1) * d0_m
+        for station in vehicles[c[0]].stops:
+            if station in platforms and platforms[station][0] + 1e-6 < need:
+                have, file = platforms[station]
+                raise ConfigError(
+                    f"convoys[{i}]",
+                    f"convoy {list(c)} is {need:g} m long standing d0 = {d0_m:g} m apart but "
+                    f"platform {station!r} ({Path(file).name}) is {have:g} m: under "
+                    'station_policy = "convoy" the whole convoy stops at the platform; '
+                    'lengthen the platform or set station_policy = "sequential"',
+                    src,
+                )
+
+
 def _prevalidate_params(cls, data: dict, prefix: str, source: str) -> None:
     """Keys, types and magnitudes of a [controller]/[train] table before the dataclass sees
     them; the keys and their types are the schema's."""
@@ -939,6 +980,10 @@ def load_scenario(path: str | Path) -> Scenario:
             except ConfigError as err:
                 raise ConfigError(f"convoys[{i}][{j}]", f"{c[j]!r}: {err.problem}", src) from None
     _check_vtype_physics(convoys, vehicles, vtypes, trains, train, src)
+    if policy == "convoy":
+        _check_platforms(
+            convoys, vehicles, trains, train, controller.d0_m, read_platforms(roots), src
+        )
 
     followers = {c[i] for c in convoys for i in range(1, len(c))}
     delays = _delays(data, followers, src)

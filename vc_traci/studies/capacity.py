@@ -1,4 +1,4 @@
-"""Capacity studies: a saturated demand built from a scenario, run in three operating modes.
+"""Saturated scenarios built from a scenario, and one run of them per process.
 
 Saturation: ``n_convoys`` convoys (their trains copied from the scenario's first convoy) all wait
 at the origin from t = 0; SUMO inserts each as soon as the mode allows (non-eager insertion
@@ -25,7 +25,6 @@ import json
 import shutil
 import sys
 import xml.etree.ElementTree as ET
-from dataclasses import replace
 from pathlib import Path
 
 from .. import atomic
@@ -36,6 +35,8 @@ from .isolation import run_json_child
 MODES = ("fixed_block", "moving_block", "virtual_coupling")
 STATION_POLICIES = ("convoy", "sequential")
 MOVING_BLOCK_ARGS = ["--railsignal-moving-block", "true"]
+PLATFORM_RULES = ("train", "convoy", "as_is")
+PLATFORM_MARGIN_M = 10.0  # platform length beyond the train (or convoy) it is built for
 SIGNALLING = ("fixed_block", "moving_block")
 
 
@@ -71,8 +72,14 @@ def write_saturated_scenario(
     controller_overrides: dict | None = None,
     delays_tau_s: float | None = None,
     headway_s: float | None = None,
+    platforms: str | None = None,
 ) -> Path:
     """Write a scenario folder with a saturated demand for ``mode``; return the folder.
+
+    ``platforms`` sets every platform's length so that all modes share one infrastructure
+    (:func:`platform_length_m`): ``"train"`` one train long, ``"convoy"`` one convoy long (the
+    station's track is lengthened upstream where the platform does not fit on its lane);
+    None or ``"as_is"`` keeps the scenario's trainStops.
 
     ``headway_s`` instead releases one convoy every ``headway_s`` (a timetable, not
     saturation). ``delays_tau_s`` gives every link recurring delay episodes (9) of tau: each
@@ -86,8 +93,10 @@ def write_saturated_scenario(
     files, vehicles, shared = _route_elements(scenario)
     template = [vehicles[v] for v in scenario.convoys[0]]
     size = convoy_size or len(template)
-    if size < 2:
-        raise ConfigError("convoy_size", f"must be >= 2, got {size}")
+    if size < 1:
+        raise ConfigError("convoy_size", f"must be >= 1, got {size}")
+    if platforms not in PLATFORM_RULES + (None,):
+        raise ConfigError("platforms", f"must be one of {PLATFORM_RULES}, got {platforms!r}")
     lead_pos = float(template[0].get("departPos", "0"))
     d0_m = float((controller_overrides or {}).get("d0_m", scenario.controller.d0_m))
     # Front positions of a convoy standing d0 apart, each train with its own vType's length.
@@ -126,6 +135,9 @@ def write_saturated_scenario(
     for key in ("net-file", "additional-files"):
         for p in files[key]:
             shutil.copy2(p, out_dir / p.name)
+    if platforms in ("train", "convoy"):
+        need = platform_length_m(lengths, d0_m, platforms)
+        set_platform_lengths(out_dir, files, template[0], need, root)
     adds = ",".join(p.name for p in files["additional-files"])
     cfg = (
         f'<configuration><input><net-file value="{files["net-file"][0].name}"/>'
@@ -139,12 +151,14 @@ def write_saturated_scenario(
     )
     atomic.write_text(out_dir / "saturated.sumocfg", cfg)
     ctrl = {**_controller_table(scenario), **(controller_overrides or {})}
+    # Independent trains dwell one by one whatever the platform (the policy is VC's).
+    policy = scenario.station_policy if mode == "virtual_coupling" else "sequential"
     lines = [
         'sumocfg = "saturated.sumocfg"',
         f"step_length_s = {scenario.step_length_s!r}",
         f"end_s = {float(duration_s)!r}",
         "trajectory_every_s = 2.0",
-        f'station_policy = "{scenario.station_policy}"',
+        f'station_policy = "{policy}"',
         "[controller]",
     ]
     lines += [f"{k} = {_toml(v)}" for k, v in ctrl.items()]
@@ -172,6 +186,69 @@ def write_saturated_scenario(
                 start += DELAY_PERIOD_S
     atomic.write_text(out_dir / "vc.toml", "\n".join(lines) + "\n")
     return out_dir
+
+
+def platform_length_m(lengths_m: list[float], d0_m: float, rule: str) -> float:
+    """Platform length [m] of a platform rule: ``train``: the longest train + margin;
+    ``convoy``: the convoy standing d0 apart (sum of lengths + (n - 1) d0) + margin."""
+    if rule == "train":
+        return max(lengths_m) + PLATFORM_MARGIN_M
+    return sum(lengths_m) + (len(lengths_m) - 1) * d0_m + PLATFORM_MARGIN_M
+
+
+def set_platform_lengths(
+    out_dir: Path, files: dict, template: ET.Element, length_m: float, routes: ET.Element
+) -> None:
+    """Make every platform the template train stops at ``length_m`` long, ending where it
+    ends now (the stop point); where its lane is too short, lengthen the station's track
+    (:func:`vc_traci.studies.platforms.lengthen_platforms`)."""
+    stations = [s.get("busStop") or s.get("trainStop") for s in template.findall("stop")]
+    stations = [s for s in stations if s]
+    adds = [out_dir / p.name for p in files["additional-files"]]
+    short = {}
+    for path in adds:
+        tree = ET.parse(path)
+        changed = False
+        for stop in tree.getroot():
+            if stop.tag not in ("trainStop", "busStop") or stop.get("id") not in stations:
+                continue
+            end = float(stop.get("endPos"))
+            if end + 1e-9 < length_m:
+                short[stop.get("id")] = length_m
+                continue
+            stop.set("startPos", f"{end - length_m:.3f}")
+            changed = True
+        if changed:
+            atomic.write_text(path, ET.tostring(tree.getroot(), encoding="unicode"))
+    if short:
+        from .platforms import lengthen_platforms
+
+        net = out_dir / files["net-file"][0].name
+        edges = _route_edges(routes, template)
+        shifts = lengthen_platforms(net, adds, edges, short, out_dir)
+        _shift_depart_positions(out_dir / "saturated.rou.xml", shifts["edge_shift_m"], edges)
+
+
+def _route_edges(routes: ET.Element, vehicle: ET.Element) -> list[str]:
+    child = vehicle.find("route")
+    if child is not None:
+        return child.get("edges", "").split()
+    for r in routes.iter("route"):
+        if r.get("id") == vehicle.get("route"):
+            return r.get("edges", "").split()
+    return vehicle.get("edges", "").split()
+
+
+def _shift_depart_positions(path: Path, edge_shift_m: dict[str, float], edges: list[str]) -> None:
+    """Departure positions are offsets on the first edge: shift them with its lane start."""
+    shift = edge_shift_m.get(edges[0], 0.0) if edges else 0.0
+    if not shift:
+        return
+    tree = ET.parse(path)
+    for v in tree.getroot().iter("vehicle"):
+        if v.get("departPos") not in (None, "", "base", "last", "free", "random", "max"):
+            v.set("departPos", repr(float(v.get("departPos")) + shift))
+    atomic.write_text(path, ET.tostring(tree.getroot(), encoding="unicode"))
 
 
 def _controller_table(s: Scenario) -> dict:
@@ -203,91 +280,6 @@ def run_in_child(folder: str, out: str, mode: str, vc_signalling: str = "fixed_b
     return run_json_child(
         "vc_traci.studies.capacity", [folder, out, mode, vc_signalling], f"{mode} run"
     )
-
-
-def compare(
-    scenario_path: str | Path,
-    out_dir: str | Path,
-    n_convoys: int = 40,
-    duration_s: float = 3600.0,
-    policies=("convoy",),
-    modes=MODES,
-    progress: bool = True,
-    vc_signalling: str = "fixed_block",
-) -> pandas.DataFrame:  # noqa: F821
-    """Saturate the line in each mode; write comparison.csv and figures; return the table."""
-    import pandas as pd
-
-    from analysis import capacity_plots
-
-    scenario = load_scenario(scenario_path)
-    out_dir = Path(out_dir)
-    jobs = []
-    for mode in modes:
-        for policy in policies if mode == "virtual_coupling" else ("independent",):
-            label = mode if policy in ("convoy", "independent") else f"{mode}_{policy}"
-            jobs.append((mode, policy, label))
-    rows = []
-    bar = None
-    if progress:
-        from tqdm import tqdm
-
-        bar = tqdm(total=len(jobs), desc="modes", unit="run")
-    for mode, policy, label in jobs:
-        s = scenario
-        if policy == "sequential":
-            s = replace(scenario, station_policy=policy)
-        folder = write_saturated_scenario(
-            s, out_dir / label / "scenario", mode, n_convoys, duration_s=duration_s
-        )
-        summary = run_in_child(str(folder), str(out_dir / label), mode, vc_signalling)
-        for st in summary["stations"]:
-            rows.append(
-                {
-                    "mode": label,
-                    "station": st["station"],
-                    "trains_per_h": st["trains_per_h"],
-                    "convoys_per_h": st["convoys_per_h"],
-                    "min_headway_s": st["min_headway_s"],
-                    "mean_headway_s": st["mean_headway_s"],
-                    "trains": st["trains"],
-                }
-            )
-        if bar is not None:
-            bar.update(1)
-    if bar is not None:
-        bar.close()
-    table = pd.DataFrame(rows)
-    atomic.write_csv(out_dir / "comparison.csv", table)
-    capacity_plots.plot_comparison(out_dir)
-    return table
-
-
-def ratio_table(table) -> str:
-    """Mean trains/h per mode over stations, and ratios to fixed block and moving block."""
-    means = table.groupby("mode", sort=False)[
-        ["trains_per_h", "min_headway_s", "mean_headway_s"]
-    ].mean()
-    fb = means["trains_per_h"].get("fixed_block")
-    mb = means["trains_per_h"].get("moving_block")
-    lines = [
-        f"{'mode':28} {'trains/h':>9} {'min hw s':>9} {'mean hw s':>10} {'/fixed':>7} "
-        f"{'/moving':>8}"
-    ]
-    for mode, r in means.iterrows():
-
-        def ratio(base, value=r["trains_per_h"]):
-            return f"{value / base:7.2f}" if base else f"{'-':>7}"
-
-        lines.append(
-            f"{mode:28} {r['trains_per_h']:9.1f} {r['min_headway_s']:9.1f} "
-            f"{r['mean_headway_s']:10.1f} {ratio(fb)} {ratio(mb):>8}"
-        )
-    lines.append(
-        "means over stations; trains/h = 3600 (n - 1) / (t_last - t_first) of platform "
-        "passes in the saturated hour"
-    )
-    return "\n".join(lines)
 
 
 if __name__ == "__main__":  # child entry point of run_in_child

@@ -174,6 +174,7 @@ def run_scenario(
     quit_on_end: bool = False,
     command_line: list[str] | None = None,
     round_csv: bool = True,
+    warmup_s: float = 0.0,
 ) -> RunResult:
     """Simulate ``scenario``; ``vc=False`` leaves every train to SUMO (the baseline).
 
@@ -181,6 +182,7 @@ def run_scenario(
     sumo-gui with the scenario's view settings, its window open at the end unless
     ``quit_on_end``. ``command_line`` is recorded in summary.json. CSV values are rounded to
     their physical precision (:data:`vc_traci.outputs.DECIMALS`) unless ``round_csv`` is False.
+    Station rates count passes after ``warmup_s`` (:func:`analysis.metrics.station_summary`).
     """
     if gui:
         connection.check_display()
@@ -246,16 +248,18 @@ def run_scenario(
     convoy_of = scenario.convoy_of
     stops = metrics.station_table(recorder.stop_events(), convoy_of)
     passes = recorder.pass_events()
-    headways = metrics.headway_table(passes)
+    headways = metrics.headway_table(passes, convoy_of)
     positions = listener.geometry.station_positions()
     order = sorted(set(passes["station"]), key=lambda sid: positions.get(sid, float("inf")))
-    stations = metrics.station_summary(passes, convoy_of, order)
+    stations = metrics.station_summary(passes, convoy_of, order, warmup_s=warmup_s)
     for st in stations:
         st["position_m"] = positions.get(st["station"])
     summary = {
         "mode": "virtual_coupling" if vc else "sumo_rail",
         "scenario": str(scenario.folder),
         "stations": stations,
+        "warmup_s": warmup_s,
+        "line_capacity": metrics.line_capacity(stations),
         "followers": len(scenario.predecessor) if vc else 0,
         "convoys": {
             name: list(c) for name, c in zip(scenario.convoy_names, scenario.convoys, strict=True)
@@ -288,6 +292,7 @@ def run_scenario(
     atomic.write_csv(out_dir / "trajectory.csv", tidy(recorder.trajectory()))
     atomic.write_csv(out_dir / "stations.csv", tidy(stops))
     atomic.write_csv(out_dir / "headways.csv", tidy(headways))
+    atomic.write_csv(out_dir / "passes.csv", tidy(passes))
     figures = []
     if plots:
         from analysis import run_plots
@@ -315,15 +320,30 @@ def _progress(total, enabled: bool, stream=None):
 
 
 def format_summary(summary: dict) -> str:
-    lines = [f"{'station':8} {'trains/h':>9} {'convoys/h':>10} {'min hw s':>9} {'mean hw s':>10}"]
+    lines = [
+        f"{'station':8} {'trains/h':>9} {'convoys/h':>10} {'passes':>7} {'window s':>9} "
+        f"{'hw within s':>12} {'hw between s':>13} {'hw convoy s':>12}"
+    ]
+
+    def f(x, w, p=1):
+        return f"{x:{w}.{p}f}" if x is not None else f"{'-':>{w}}"
+
     for s in summary["stations"]:
-
-        def f(x, w, p=1):
-            return f"{x:{w}.{p}f}" if x is not None else f"{'-':>{w}}"
-
+        flag = "" if s["reliable"] else "  (few passes)"
         lines.append(
             f"{s['station']:8} {f(s['trains_per_h'], 9)} {f(s['convoys_per_h'], 10)} "
-            f"{f(s['min_headway_s'], 9)} {f(s['mean_headway_s'], 10)}"
+            f"{s['passes']:7d} {f(s['window_s'], 9, 0)} "
+            f"{f(s['mean_within_convoy_headway_s'], 12)} "
+            f"{f(s['mean_between_convoy_headway_s'], 13)} {f(s['mean_convoy_headway_s'], 12)}"
+            f"{flag}"
+        )
+    cap = summary["line_capacity"]
+    if cap["bottleneck_station"] is not None:
+        lines.append(
+            f"bottleneck {cap['bottleneck_station']}: {cap['trains_per_h']:.1f} trains/h, "
+            f"{cap['convoys_per_h']:.1f} convoys/h ({cap['passes']} passes in "
+            f"{cap['window_s']:.0f} s after a {summary['warmup_s']:.0f} s warm-up; rates count "
+            "whole convoy cycles)"
         )
     m = summary["min_rbd_margin_m"]
     m = None if m is None else round(m, 3) + 0.0  # no "-0.000 m" for a rounding of -2e-13

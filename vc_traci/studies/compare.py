@@ -1,0 +1,293 @@
+"""Capacity of a line in each operating mode, like for like, beside the theory.
+
+For each platform rule (``train``: every platform one train long, ``convoy``: one convoy long;
+:func:`vc_traci.studies.capacity.platform_length_m`) the same infrastructure is generated for
+all three modes, and each mode runs a saturated demand:
+
+- ``fixed_block`` / ``moving_block``: independent trains under SUMO's Rail model and signals.
+  With convoy-long platforms, moving block queues several trains into one platform.
+- ``virtual_coupling``: convoys under the HOCBF controller, separated by the line's signalling.
+  The station policy follows the platform rule: ``sequential`` (train by train) on train-long
+  platforms, ``convoy`` (the whole convoy dwells at once) on convoy-long ones.
+
+Each run is measured in steady state (:func:`measure`): after a warm-up (the first pass at the
+last station: the line is occupied end to end), in whole convoy cycles, and long enough that
+every station has at least ``min_passes`` passes (the demand grows and the run is repeated
+until it has). The line capacity is the bottleneck station's rate; the theoretical minimum
+headway at the bottleneck (:mod:`vc_traci.studies.theory`) is printed beside it.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+from .. import atomic
+from ..config import load_scenario
+from ..errors import ConfigError
+from . import theory
+from .capacity import MODES, run_in_child, write_saturated_scenario
+
+PLATFORM_CHOICES = ("train", "convoy", "both")
+MIN_PASSES = 30
+MAX_ATTEMPTS = 4
+HORIZON_S = 6 * 3600.0  # cap of a saturated run; it ends when the last train has left
+COMPARISON_COLUMNS = [
+    "platforms",
+    "mode",
+    "bottleneck_station",
+    "trains_per_h",
+    "convoys_per_h",
+    "theory_trains_per_h",
+    "sim_over_theory",
+    "passes",
+    "warmup_s",
+    "window_s",
+    "convoy_size",
+    "theory_bottleneck_station",
+    "theory_binding",
+    "n_convoys",
+    "reliable",
+    "collisions",
+    "min_rbd_margin_m",
+]
+
+
+@dataclass(frozen=True)
+class Job:
+    platforms: str
+    mode: str
+    convoy_size: int
+
+    @property
+    def folder(self) -> str:
+        return f"{self.platforms}/{self.mode}/size{self.convoy_size}"
+
+    @property
+    def policy(self) -> str:
+        return "convoy" if self.platforms == "convoy" and self.convoy_size > 1 else "sequential"
+
+
+def jobs_for(platforms, sizes, modes=MODES) -> list[Job]:
+    """Runs of a comparison: every mode for every size and platform rule, except that on
+    train-long platforms the independent-train modes do not depend on the convoy size."""
+    out = []
+    for rule in platforms:
+        for mode in modes:
+            for size in sizes:
+                if mode != "virtual_coupling" and rule == "train" and size != sizes[0]:
+                    continue
+                out.append(Job(rule, mode, size))
+    return out
+
+
+def measure(run_dir: Path, mode: str, min_passes: int, warmup_s: float | None = None):
+    """Steady-state station metrics of a finished run folder (from its ``passes.csv``).
+
+    Independent trains (fixed and moving block) count each train as its own convoy. Returns
+    ``(stations, capacity, warmup_s)`` (:func:`analysis.metrics.station_summary`,
+    :func:`analysis.metrics.line_capacity`).
+    """
+    import pandas as pd
+
+    from analysis import metrics
+
+    summary = json.loads((run_dir / "summary.json").read_text())
+    passes = pd.read_csv(run_dir / "passes.csv")
+    convoy_of = (
+        {t: name for name, c in summary["convoys"].items() for t in c}
+        if mode == "virtual_coupling"
+        else {}
+    )
+    order = [st["station"] for st in summary["stations"]]
+    positions = {st["station"]: st.get("position_m") for st in summary["stations"]}
+    warm = metrics.warmup_from_passes(passes, order) if warmup_s is None else warmup_s
+    stations = metrics.station_summary(
+        passes, convoy_of, order, warmup_s=warm, min_passes=min_passes
+    )
+    for st in stations:
+        st["position_m"] = positions.get(st["station"])
+    return stations, metrics.line_capacity(stations), warm, summary
+
+
+def _initial_convoys(size: int, min_passes: int) -> int:
+    # The first station sees the trains released during the warm-up (about one line run,
+    # ~20 min) before its window opens: start with that many more and grow if short.
+    return max(3, math.ceil((min_passes + 40) / size) + 1)
+
+
+def run_job(
+    job: Job,
+    scenario,
+    out_dir: Path,
+    min_passes: int,
+    vc_signalling: str,
+    warmup_s: float | None,
+) -> dict:
+    """Run one job, growing the demand until every station has ``min_passes`` passes."""
+    base = replace(scenario, station_policy=job.policy)
+    n = _initial_convoys(job.convoy_size, min_passes)
+    run_dir = out_dir / job.folder
+    for attempt in range(1, MAX_ATTEMPTS + 1):
+        folder = write_saturated_scenario(
+            base,
+            run_dir / "scenario",
+            job.mode,
+            n,
+            convoy_size=job.convoy_size,
+            duration_s=HORIZON_S,
+            platforms=job.platforms,
+        )
+        run_in_child(str(folder), str(run_dir), job.mode, vc_signalling)
+        stations, cap, warm, summary = measure(run_dir, job.mode, min_passes, warmup_s)
+        fewest = min((st["passes"] for st in stations), default=0)
+        if fewest >= min_passes or attempt == MAX_ATTEMPTS:
+            break
+        n += math.ceil(1.2 * (min_passes - fewest) / job.convoy_size) + 1
+    table = theory.station_headways(folder, job.mode, vc_signalling)
+    th = theory.bottleneck(table)
+    theory_of = dict(zip(table["station"], table["trains_per_h"], strict=True))
+    for st in stations:
+        st["theory_trains_per_h"] = theory_of.get(st["station"])
+    sim = cap["trains_per_h"]
+    row = {
+        "platforms": job.platforms,
+        "mode": job.mode,
+        "bottleneck_station": cap["bottleneck_station"],
+        "trains_per_h": sim,
+        "convoys_per_h": cap["convoys_per_h"],
+        "theory_trains_per_h": th["trains_per_h"],
+        "sim_over_theory": sim / th["trains_per_h"] if sim and th["trains_per_h"] else None,
+        "passes": cap["passes"],
+        "warmup_s": warm,
+        "window_s": cap["window_s"],
+        "convoy_size": job.convoy_size,
+        "theory_bottleneck_station": th["station"],
+        "theory_binding": th["binding"],
+        "n_convoys": n,
+        "reliable": cap["reliable"],
+        "collisions": summary["collisions"],
+        "min_rbd_margin_m": summary["min_rbd_margin_m"],
+    }
+    return {"row": row, "stations": stations}
+
+
+def compare(
+    scenario_path: str | Path,
+    out_dir: str | Path,
+    platforms=("train", "convoy"),
+    sizes=None,
+    modes=MODES,
+    min_passes: int = MIN_PASSES,
+    warmup_s: float | None = None,
+    vc_signalling: str = "fixed_block",
+    workers: int = 2,
+    progress: bool = True,
+):
+    """Every mode on every platform rule (and convoy size); writes ``comparison.csv``,
+    ``stations_by_mode.csv``, ``throughput_<platforms>.png``, the train graphs and, for more
+    than one size, ``capacity_curve.csv`` / ``capacity_curve.png``. Returns the comparison
+    table (pandas)."""
+    import pandas as pd
+
+    from analysis import capacity_plots
+
+    scenario = load_scenario(scenario_path)
+    sizes = list(sizes or [len(scenario.convoys[0])])
+    if any(s < 1 for s in sizes):
+        raise ConfigError("--sizes", f"convoy sizes must be >= 1, got {sizes}")
+    out_dir = Path(out_dir)
+    jobs = jobs_for(platforms, sizes, modes)
+    # Every scenario is generated (and so validated) before the first run starts.
+    for job in jobs:
+        folder = write_saturated_scenario(
+            replace(scenario, station_policy=job.policy),
+            out_dir / job.folder / "scenario",
+            job.mode,
+            2,
+            convoy_size=job.convoy_size,
+            duration_s=HORIZON_S,
+            platforms=job.platforms,
+        )
+        load_scenario(folder)
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=len(jobs), desc="capacity runs", unit="run")
+    results: dict[Job, dict] = {}
+
+    def one(job):
+        res = run_job(job, scenario, out_dir, min_passes, vc_signalling, warmup_s)
+        if bar is not None:
+            bar.update(1)
+        return job, res
+
+    with ThreadPoolExecutor(max_workers=max(1, workers)) as pool:
+        for job, res in pool.map(one, jobs):
+            results[job] = res
+    if bar is not None:
+        bar.close()
+    rows = [results[j]["row"] for j in jobs]
+    stations = [
+        {"platforms": j.platforms, "mode": j.mode, "convoy_size": j.convoy_size, **st}
+        for j in jobs
+        for st in results[j]["stations"]
+    ]
+    table = pd.DataFrame(rows, columns=COMPARISON_COLUMNS)
+    atomic.write_csv(out_dir / "comparison.csv", table)
+    atomic.write_csv(out_dir / "stations_by_mode.csv", pd.DataFrame(stations))
+    capacity_plots.plot_comparison(out_dir)
+    return table
+
+
+def table_rows(table, size: int | None = None):
+    """The rows of one convoy size (the first one by default), per platform rule."""
+    size = int(table["convoy_size"].iloc[0]) if size is None else size
+    for rule, g in table.groupby("platforms", sort=False):
+        # Independent-train rows of train-long platforms exist for the first size only.
+        rows = g[
+            (g["convoy_size"] == size) | ((g["mode"] != "virtual_coupling") & (rule == "train"))
+        ]
+        yield rule, rows.drop_duplicates("mode")
+
+
+def ratio_table(table, size: int | None = None) -> str:
+    """One table per platform rule: bottleneck rate per mode, the theory, the ratio, the
+    passes and the window, and the ratios to fixed and moving block."""
+    out = []
+    for rule, rows in table_rows(table, size):
+        by_mode = {r["mode"]: r for r in rows.to_dict("records")}
+        fb = by_mode.get("fixed_block", {}).get("trains_per_h")
+        mb = by_mode.get("moving_block", {}).get("trains_per_h")
+        out.append(f"platforms = {rule} (convoy size {int(rows['convoy_size'].max())})")
+        out.append(
+            f"{'mode':18} {'bottleneck':>10} {'trains/h':>9} {'convoys/h':>10} {'theory':>8} "
+            f"{'sim/th':>7} {'passes':>7} {'warm-up s':>10} {'window s':>9} {'/fixed':>7} "
+            f"{'/moving':>8}"
+        )
+        for mode, r in by_mode.items():
+
+            def f(x, w, p=1):
+                ok = x is not None and not (isinstance(x, float) and math.isnan(x))
+                return f"{x:{w}.{p}f}" if ok else f"{'-':>{w}}"
+
+            def ratio(base, value=r["trains_per_h"]):
+                return f(value / base if base and value else None, 7, 2)
+
+            flag = "" if r["reliable"] else "  (few passes)"
+            out.append(
+                f"{mode:18} {str(r['bottleneck_station']):>10} {f(r['trains_per_h'], 9)} "
+                f"{f(r['convoys_per_h'], 10)} {f(r['theory_trains_per_h'], 8)} "
+                f"{f(r['sim_over_theory'], 7, 3)} {int(r['passes']):7d} {f(r['warmup_s'], 10, 0)} "
+                f"{f(r['window_s'], 9, 0)} {ratio(fb)} {ratio(mb):>8}{flag}"
+            )
+        out.append("")
+    out.append(
+        "trains/h at the bottleneck station in steady state: passes after the warm-up, in whole "
+        "convoy cycles; theory: minimum headway from the model's rules (README)"
+    )
+    return "\n".join(out)
