@@ -79,13 +79,17 @@ BAD_OPTIONS = {
         ["bench-run", "--repeats", "0", "--end", "inf"],
         "argument --repeats: must be >= 1",
     ),
-    "compare_convoys_zero": (
-        ["compare", "sumo_scenarios/metro_line", "--out", "{out}", "--convoys", "0"],
-        "argument --convoys: must be >= 1",
+    "compare_passes_one": (
+        ["compare", "sumo_scenarios/metro_line", "--out", "{out}", "--passes", "1"],
+        "argument --passes: must be >= 2",
     ),
-    "compare_duration_inf": (
-        ["compare", "sumo_scenarios/metro_line", "--out", "{out}", "--duration", "inf"],
-        "argument --duration: must be finite",
+    "compare_warmup_inf": (
+        ["compare", "sumo_scenarios/metro_line", "--out", "{out}", "--warmup", "inf"],
+        "argument --warmup: must be finite",
+    ),
+    "compare_sizes_zero": (
+        ["compare", "sumo_scenarios/metro_line", "--out", "{out}", "--sizes", "0-3"],
+        "argument --sizes: convoy sizes must be in 1..20",
     ),
     "sweep_workers_zero": (
         ["sweep", "sumo_scenarios/metro_line/sweep.toml", "--out", "{out}", "--workers", "0"],

@@ -21,21 +21,28 @@ CONVOY = {"t1": "c1", "t2": "c1", "t3": "c2"}
 
 
 def test_headways_are_consecutive_passes_per_station():
-    hw = metrics.headway_table(PASSES)
+    hw = metrics.headway_table(PASSES, CONVOY)
     assert hw.to_dict("records") == [
-        {"station": "A", "train": "t2", "predecessor": "t1", "headway_s": 60.0},
-        {"station": "A", "train": "t3", "predecessor": "t2", "headway_s": 120.0},
-        {"station": "B", "train": "t2", "predecessor": "t1", "headway_s": 30.0},
+        {"station": "A", "train": "t2", "predecessor": "t1", "headway_s": 60.0, "kind": "within"},
+        {"station": "A", "train": "t3", "predecessor": "t2", "headway_s": 120.0, "kind": "between"},
+        {"station": "B", "train": "t2", "predecessor": "t1", "headway_s": 30.0, "kind": "within"},
     ]
+    # Without convoys every train is its own: every headway is between convoys.
+    assert set(metrics.headway_table(PASSES)["kind"]) == {"between"}
 
 
 def test_station_summary_rates_and_headways():
     s = {r["station"]: r for r in metrics.station_summary(PASSES, CONVOY, ["A", "B"])}
+    # One whole cycle at A: convoy c1 (2 trains) from its leader at 0 to c2's leader at 180.
     assert s["A"]["trains_per_h"] == pytest.approx(3600 * 2 / 180)
     assert s["A"]["convoys_per_h"] == pytest.approx(3600 * 1 / 180)
+    assert (s["A"]["passes"], s["A"]["convoys"], s["A"]["window_s"]) == (2, 1, 180.0)
     assert s["A"]["min_headway_s"] == 60.0 and s["A"]["mean_headway_s"] == 90.0
-    assert s["B"]["trains_per_h"] == pytest.approx(3600 / 30)
-    assert s["B"]["convoys_per_h"] is None  # one convoy: no rate
+    assert s["A"]["mean_within_convoy_headway_s"] == 60.0
+    assert s["A"]["mean_between_convoy_headway_s"] == 120.0
+    assert s["A"]["mean_convoy_headway_s"] == 180.0
+    assert s["B"]["trains_per_h"] is None  # one convoy: no whole cycle, no rate
+    assert s["B"]["passes"] == 0 and not s["B"]["reliable"]
     assert [r["station"] for r in metrics.station_summary(PASSES, CONVOY, ["B", "A"])] == ["B", "A"]
 
 
@@ -69,3 +76,72 @@ def test_station_table_keeps_the_longest_stop_per_platform():
             "dwell": 30.0,
         },
     ]
+
+
+def _timetable(n_convoys, size, period_s, within_s, offset_s=0.0):
+    """Passes of a periodic convoy timetable at one station, and its convoy map."""
+    rows, convoy_of = [], {}
+    for c in range(n_convoys):
+        for k in range(size):
+            t = f"c{c}.{k}"
+            convoy_of[t] = f"c{c}"
+            rows.append(("S", t, offset_s + c * period_s + k * within_s))
+    return pd.DataFrame(rows, columns=["station", "train", "time"]), convoy_of
+
+
+def test_convoy_timetable_rate_is_the_timetabled_rate_not_the_biased_one():
+    # metro_line's timetable: 12 convoys of 3 every 300 s, trains 8 s apart in a convoy.
+    passes, convoy_of = _timetable(12, 3, 300.0, 8.0)
+    (s,) = metrics.station_summary(passes, convoy_of, ["S"])
+    assert s["trains_per_h"] == pytest.approx(36.0) and s["convoys_per_h"] == pytest.approx(12.0)
+    assert s["passes"] == 33 and s["window_s"] == 3300.0 and s["reliable"]
+    # The old estimator over all passes is biased upwards: 35 intervals in 3316 s.
+    biased = metrics.rate_per_h(passes["time"])
+    assert biased == pytest.approx(3600 * 35 / 3316) and biased > 37.9
+    assert s["mean_within_convoy_headway_s"] == 8.0
+    assert s["mean_between_convoy_headway_s"] == 284.0
+
+
+def test_independent_trains_rate_is_unbiased_and_equals_the_span_rate():
+    times = [0.0, 70.0, 150.0, 210.0, 300.0]
+    passes = pd.DataFrame({"station": "S", "train": [f"t{i}" for i in range(5)], "time": times})
+    (s,) = metrics.station_summary(passes, {}, ["S"], min_passes=3)
+    assert s["trains_per_h"] == pytest.approx(metrics.rate_per_h(times)) == pytest.approx(48.0)
+    assert s["passes"] == 4 and s["reliable"]
+
+
+def test_window_drops_the_warm_up_and_the_end_and_cuts_to_whole_cycles():
+    passes, convoy_of = _timetable(10, 2, 100.0, 10.0)
+    # Warm-up 150 s: the first whole cycle starts with convoy c2 at 200 s; end at 820 s: the
+    # last leader inside is c8 at 800 s, so cycles c2..c7 are counted (12 passes in 600 s).
+    (s,) = metrics.station_summary(passes, convoy_of, ["S"], warmup_s=150.0, end_s=820.0)
+    assert (s["window_start_s"], s["window_s"], s["passes"], s["convoys"]) == (200.0, 600.0, 12, 6)
+    assert s["trains_per_h"] == pytest.approx(72.0) and s["convoys_per_h"] == pytest.approx(36.0)
+    # A convoy whose leader passed before the warm-up is not counted even if its followers
+    # pass after it.
+    (s,) = metrics.station_summary(passes, convoy_of, ["S"], warmup_s=105.0)
+    assert s["window_start_s"] == 200.0
+
+
+def test_few_passes_are_flagged_and_the_bottleneck_skips_them():
+    few, _ = _timetable(4, 1, 240.0, 0.0)  # 3 passes only, 15/h: slower, but not a result
+    slow, _ = _timetable(13, 1, 120.0, 0.0)  # 12 passes, 30/h
+    passes = pd.concat([few.assign(station="A"), slow.assign(station="B")])
+    st = metrics.station_summary(passes, {}, ["A", "B"], min_passes=10)
+    assert [s["reliable"] for s in st] == [False, True]
+    cap = metrics.line_capacity(st)
+    assert cap["bottleneck_station"] == "B" and cap["trains_per_h"] == pytest.approx(30.0)
+    assert cap["reliable"] and cap["passes"] == 12
+    # Nothing reliable: the lowest rate anyway, flagged.
+    cap = metrics.line_capacity(metrics.station_summary(passes, {}, ["A", "B"], min_passes=50))
+    assert cap["bottleneck_station"] == "A" and not cap["reliable"]
+    assert metrics.line_capacity([])["bottleneck_station"] is None
+
+
+def test_warm_up_is_the_first_pass_at_the_last_station():
+    passes = pd.DataFrame(
+        [("A", "t1", 10.0), ("B", "t1", 500.0), ("B", "t2", 600.0), ("A", "t2", 90.0)],
+        columns=["station", "train", "time"],
+    )
+    assert metrics.warmup_from_passes(passes, ["A", "B"]) == 500.0
+    assert metrics.warmup_from_passes(passes, ["A", "C"]) == 0.0

@@ -314,8 +314,8 @@ def test_rate_and_headways_do_not_depend_on_row_order():
     )
     hw = metrics.headway_table(passes)
     assert hw.to_dict("records") == [
-        {"station": "A", "train": "t2", "predecessor": "t1", "headway_s": 60.0},
-        {"station": "A", "train": "t3", "predecessor": "t2", "headway_s": 120.0},
+        {"station": "A", "train": "t2", "predecessor": "t1", "headway_s": 60.0, "kind": "between"},
+        {"station": "A", "train": "t3", "predecessor": "t2", "headway_s": 120.0, "kind": "between"},
     ]
 
 

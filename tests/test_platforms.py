@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from vc_traci.errors import ConfigError
-from vc_traci.studies.platforms import lengthen_platforms
+from vc_traci.sumo.platforms import lengthen_platforms
 
 METRO = Path(__file__).resolve().parents[1] / "sumo_scenarios" / "metro_line"
 STATIONS = [f"S{i:02d}" for i in range(1, 13)]

@@ -63,7 +63,7 @@ def test_vc_run_outputs(metro_copy, tmp_path, capsys):
     assert set(s02.train) == {"c00.0", "c00.1", "c00.2"}
     assert (s02.dwell > 10).all()
     hw = pd.read_csv(out / "headways.csv")
-    assert list(hw.columns) == ["station", "train", "predecessor", "headway_s"]
+    assert list(hw.columns) == ["station", "train", "predecessor", "headway_s", "kind"]
     assert (hw.headway_s > 0).all()
     assert (out / "sumo" / "stops.xml").exists() and (out / "sumo" / "collisions.xml").exists()
 

@@ -470,8 +470,18 @@ MUTANTS = [
     Mutant("metrics-dwell-first", ME, '.drop_duplicates(["station", "train"], keep="last")',
            '.drop_duplicates(["station", "train"], keep="first")',
            "dwell is the shortest stop, not the longest"),
-    Mutant("metrics-convoy-first-max", ME, '.groupby("convoy")["time"]\n            .min()',
-           '.groupby("convoy")["time"]\n            .max()', "convoy rate over the last train"),
+    Mutant("metrics-convoy-first-max", ME, 'first = df.groupby("convoy", sort=False)["time"].min()',
+           'first = df.groupby("convoy", sort=False)["time"].max()', "convoy leader = last train"),
+    Mutant("metrics-window-closed", ME, "counted = leaders.index[:-1]", "counted = leaders.index",
+           "window counts the last cycle's convoy too (the biased count)"),
+    Mutant("metrics-no-warmup", ME, "leaders = first[(first >= warmup_s) & (first <= end_s)]",
+           "leaders = first[first <= end_s]", "warm-up ignored"),
+    Mutant("metrics-kind-swapped", ME, '"within" if same else "between"',
+           '"between" if same else "within"', "within/between headways swapped"),
+    Mutant("metrics-bottleneck-max", ME, 'b = min(pool, key=lambda s: s["trains_per_h"])',
+           'b = max(pool, key=lambda s: s["trains_per_h"])', "bottleneck = fastest station"),
+    Mutant("metrics-unreliable-pool", ME, 'pool = [s for s in rated if s.get("reliable")] or rated',
+           "pool = rated", "bottleneck among unreliable stations too"),
 ]
 # fmt: on
 

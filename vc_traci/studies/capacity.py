@@ -201,7 +201,7 @@ def set_platform_lengths(
 ) -> None:
     """Make every platform the template train stops at ``length_m`` long, ending where it
     ends now (the stop point); where its lane is too short, lengthen the station's track
-    (:func:`vc_traci.studies.platforms.lengthen_platforms`)."""
+    (:func:`vc_traci.sumo.platforms.lengthen_platforms`)."""
     stations = [s.get("busStop") or s.get("trainStop") for s in template.findall("stop")]
     stations = [s for s in stations if s]
     adds = [out_dir / p.name for p in files["additional-files"]]
@@ -221,7 +221,7 @@ def set_platform_lengths(
         if changed:
             atomic.write_text(path, ET.tostring(tree.getroot(), encoding="unicode"))
     if short:
-        from .platforms import lengthen_platforms
+        from ..sumo.platforms import lengthen_platforms
 
         net = out_dir / files["net-file"][0].name
         edges = _route_edges(routes, template)

@@ -126,10 +126,11 @@ def run_job(
     min_passes: int,
     vc_signalling: str,
     warmup_s: float | None,
+    n_convoys: int | None = None,
 ) -> dict:
     """Run one job, growing the demand until every station has ``min_passes`` passes."""
     base = replace(scenario, station_policy=job.policy)
-    n = _initial_convoys(job.convoy_size, min_passes)
+    n = n_convoys or _initial_convoys(job.convoy_size, min_passes)
     run_dir = out_dir / job.folder
     for attempt in range(1, MAX_ATTEMPTS + 1):
         folder = write_saturated_scenario(
@@ -186,11 +187,12 @@ def compare(
     vc_signalling: str = "fixed_block",
     workers: int = 2,
     progress: bool = True,
+    n_convoys: int | None = None,
 ):
     """Every mode on every platform rule (and convoy size); writes ``comparison.csv``,
     ``stations_by_mode.csv``, ``throughput_<platforms>.png``, the train graphs and, for more
     than one size, ``capacity_curve.csv`` / ``capacity_curve.png``. Returns the comparison
-    table (pandas)."""
+    table (pandas). ``n_convoys`` is the first demand tried (default: from ``min_passes``)."""
     import pandas as pd
 
     from analysis import capacity_plots
@@ -221,7 +223,7 @@ def compare(
     results: dict[Job, dict] = {}
 
     def one(job):
-        res = run_job(job, scenario, out_dir, min_passes, vc_signalling, warmup_s)
+        res = run_job(job, scenario, out_dir, min_passes, vc_signalling, warmup_s, n_convoys)
         if bar is not None:
             bar.update(1)
         return job, res
