@@ -117,8 +117,10 @@ def plot_rbd_margin(run_dir: Path, path: Path | None = None) -> Path | None:
 def plot_station_throughput(
     run_dir: Path, path: Path | None = None, summary: dict | None = None
 ) -> Path | None:
-    """Trains/h and convoys/h at every station, in line order."""
-    stations = (summary if summary is not None else _summary(run_dir)).get("stations", [])
+    """Trains/h and convoys/h at every station, in line order; a rate from too few passes
+    (``reliable`` false) is an empty hatched bar, not a result."""
+    summary = summary if summary is not None else _summary(run_dir)
+    stations = summary.get("stations", [])
     if not stations:
         return None
     names = [s["station"] for s in stations]
@@ -127,12 +129,29 @@ def plot_station_throughput(
     for k, (key, label) in enumerate(
         (("trains_per_h", "trains/h"), ("convoys_per_h", "convoys/h"))
     ):
-        values = [s.get(key) if s.get(key) is not None else np.nan for s in stations]
-        ax.bar(x + (k - 0.5) * 0.4, values, width=0.4, label=label)
+        values = np.array([s.get(key) if s.get(key) is not None else np.nan for s in stations])
+        ok = np.array([s.get("reliable", True) for s in stations], dtype=bool)
+        xs = x + (k - 0.5) * 0.4
+        bars = ax.bar(xs[ok], values[ok], width=0.4, label=label, color=f"C{k}")
+        if (~ok).any():
+            ax.bar(
+                xs[~ok],
+                np.nan_to_num(values[~ok]),
+                width=0.4,
+                fill=False,
+                hatch="//",
+                edgecolor=bars.patches[0].get_facecolor() if bars.patches else f"C{k}",
+                label=f"{label}, too few passes",
+            )
     ax.set_xticks(x, names, rotation=45, ha="right", fontsize=8)
-    ax.set(ylabel="rate [1/h]", title="Station throughput")
+    window = (
+        f" (whole convoy cycles, warm-up {summary['warmup_s']:.0f} s)"
+        if "warmup_s" in summary
+        else ""
+    )
+    ax.set(ylabel="rate [1/h]", title=f"Station throughput{window}")
     ax.grid(axis="y", alpha=0.3)
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=8, loc="lower right", framealpha=0.9)
     return _save(fig, path or run_dir / "throughput.png")
 
 
