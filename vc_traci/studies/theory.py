@@ -66,7 +66,26 @@ Station stops (``MSVehicle::processNextStop``): a train reaches its stop when it
 the stop point and it is halting; it stays ``duration`` and moves again in the following step
 (seen: stop-output "started" 0.1 s after insertion, dwell 30 s, first movement 30.1 s later).
 
-Virtual coupling: see :func:`station_headways` (mode ``virtual_coupling``).
+Also seen in SUMO 1.28 (and used here): a train *halted* on the platform behind another train
+(held by the following rule, not by its stop curve) reaches its stop where it stands, provided
+half of it is on the platform; so under moving block a convoy's leader dwells at 125 m behind
+the previous convoy's follower at 235 m (convoys of 2), and at 235 m behind a ``sequential``
+follower dwelling at 345 m. A train halted at 15 m (10 m on the platform) only waits there.
+
+Virtual coupling (``virtual_coupling``): the convoy's leader is a SUMO train as above (signals
+or moving block against the previous convoy's last train; a block counts as occupied by every
+train of the previous convoy). The followers are stepped with vc_traci's own
+:class:`~vc_traci.control.follower_step.FollowerStep` and the scenario's controller, as the
+plugin steps them: the RBD d* = max(v_f^2 / (2 SB) - v_p^2 / (2 EB), 0) + d0 front to rear,
+the track limit over the train, no stops under ``convoy`` (they queue d0 behind the leader and
+leave with it: the within-convoy pass interval is (L + d0 + the RBD growth while
+accelerating) / speed, integrated) and :class:`~vc_traci.control.stopping.StationStops` at the
+platform's stop point under ``sequential``. trains/h = n 3600 / cycle.
+
+Measured against SUMO (saturated ``metro_line``, 2400-3600 s, ``capacity.run_mode``): the
+bottleneck station's cycle agrees to 0.0-0.4 % in every mode (fixed block S12 90.6 s, moving
+block S01 40.5 s, VC convoy 2/3/4 x fixed/moving block, VC sequential 2/3/4 x fixed/moving
+block), and the within-convoy pass interval to 0.01 s at the stations away from the origin.
 """
 
 from __future__ import annotations
@@ -190,7 +209,9 @@ def safe_stop_speed_euler(gap: float, decel: float, dt: float, headway: float) -
         return 0.0
     b = decel * dt
     t, s = headway, dt
-    n = math.floor(0.5 - ((t + (math.sqrt(s * s + 4.0 * (s * (2.0 * g / b - t) + t * t))) * -0.5) / s))
+    n = math.floor(
+        0.5 - ((t + (math.sqrt(s * s + 4.0 * (s * (2.0 * g / b - t) + t * t))) * -0.5) / s)
+    )
     h = 0.5 * n * (n - 1) * b * s + n * b * t
     r = (g - h) / (n * s + t)
     return n * b + r
@@ -251,16 +272,46 @@ def _sumocfg_files(folder: Path) -> tuple[Path, list[Path], list[Path]]:
     )
 
 
+@dataclass
+class _Net:
+    lanes: dict  # lane id -> (length, speed)
+    to_node: dict  # edge id -> node id
+    node_type: dict  # junction id -> type
+    via: dict  # (from edge, to edge) -> first internal lane
+    via_of_lane: dict  # internal lane -> the next internal lane (if chained)
+
+
+def _read_net(path: Path) -> _Net:
+    """The parts of a SUMO .net.xml this module needs (plain XML, gzip accepted)."""
+    import gzip
+
+    opener = gzip.open if str(path).endswith(".gz") else open
+    with opener(path, "rb") as fh:
+        root = ET.parse(fh).getroot()
+    lanes, to_node, via, via_of_lane = {}, {}, {}, {}
+    for edge in root.iter("edge"):
+        if edge.get("to"):
+            to_node[edge.get("id")] = edge.get("to")
+        for lane in edge.iter("lane"):
+            lanes[lane.get("id")] = (float(lane.get("length")), float(lane.get("speed")))
+    node_type = {j.get("id"): j.get("type") for j in root.iter("junction")}
+    for c in root.iter("connection"):
+        if c.get("from", "").startswith(":"):
+            if c.get("via"):
+                via_of_lane[f"{c.get('from')}_{c.get('fromLane')}"] = c.get("via")
+        elif c.get("via"):
+            via.setdefault((c.get("from"), c.get("to")), c.get("via"))
+    return _Net(lanes, to_node, node_type, via, via_of_lane)
+
+
 def read_line(folder: str | Path) -> Line:
     """Read route, platforms, signals, limits, dwell and the vType from a scenario folder."""
-    import sumolib
-
     from ..config import load_scenario
 
     folder = Path(folder)
     scenario = load_scenario(folder)
     net_file, route_files, add_files = _sumocfg_files(folder)
-    net = sumolib.net.readNet(str(net_file), withInternal=True)
+    net = _read_net(net_file)
     vtypes: dict[str, dict] = {}
     routes: dict[str, list[str]] = {}
     vehicles = []
@@ -289,26 +340,30 @@ def read_line(folder: str | Path) -> Line:
     signal_ids: list[str] = []
     s = 0.0
     for i, eid in enumerate(edges):
-        edge = net.getEdge(eid)
-        lane = edge.getLane(0)
+        lane = net.lanes[f"{eid}_0"]
         starts[eid] = s
-        limits.append((s, s + lane.getLength(), lane.getSpeed()))
-        s += lane.getLength()
-        node = edge.getToNode()
-        if node.getType() == "rail_signal":
+        limits.append((s, s + lane[0], lane[1]))
+        s += lane[0]
+        node = net.to_node[eid]
+        if net.node_type.get(node) == "rail_signal":
             signals.append(s)
-            signal_ids.append(node.getID())
+            signal_ids.append(node)
         if i + 1 < len(edges):
-            nxt = net.getEdge(edges[i + 1])
-            for conn in edge.getConnections(nxt):
-                via = conn.getViaLaneID()
-                while via:
-                    vl = net.getLane(via)
-                    limits.append((s, s + vl.getLength(), vl.getSpeed()))
-                    s += vl.getLength()
-                    outs = vl.getOutgoing()
-                    via = outs[0].getViaLaneID() if outs else ""
-                break
+            via = net.via.get((eid, edges[i + 1]), "")
+            for _ in range(16):  # internal lanes chain at most a few times
+                if not via:
+                    break
+                length, speed = net.lanes[via]
+                limits.append((s, s + length, speed))
+                s += length
+                via = net.via_of_lane.get(via, "")
+    merged: list[tuple[float, float, float]] = []
+    for a, b, lim in limits:  # one segment per run of equal limits
+        if merged and merged[-1][2] == lim:
+            merged[-1] = (merged[-1][0], b, lim)
+        else:
+            merged.append((a, b, lim))
+    limits = merged
     stops = {}
     for p in add_files:
         root = ET.parse(p).getroot()
@@ -347,13 +402,14 @@ def read_line(folder: str | Path) -> Line:
         d0_m=scenario.controller.d0_m,
         station_policy=scenario.station_policy,
         convoy_size=size,
-        followers={"sb": tp.service_brake, "eb": tp.emergency_brake, "params": tp},
+        followers={"params": tp, "controller": scenario.controller},
     )
 
 
 def platform_capacity(start: float, end: float, length: float, min_gap: float) -> int:
-    """Trains that queue into a platform under moving block (MSStoppingPlace::fits)."""
-    n, pos = 1, end - length  # the first train stops at the end
+    """Trains that queue into a platform and dwell there together under moving block
+    (``MSStoppingPlace::fits``: at least half the train on the platform)."""
+    n, pos = 1, end - length  # the first train stops at the end; pos = its rear
     while True:
         stop = pos - min_gap - NUMERICAL_EPS
         if stop - start >= length / 2.0:
@@ -376,6 +432,7 @@ class _Train:
     passed: float | None = None  # pass time at the line
     waited_at: set = field(default_factory=set)
     stop_pos: float | None = None
+    fits: bool = True  # moving block: the current stop point is a place to dwell at
 
 
 def _simulate_station(
@@ -403,7 +460,7 @@ def _simulate_station(
     elif moving:
         entry = max(st.start - 1500.0, 0.0)
     else:
-        entry = sig[home - 2] - STOPLINE_GAP_M if home >= 2 else 0.0
+        entry = sig[max(home - 2, 0)] - STOPLINE_GAP_M if home >= 0 else 0.0
     first_sig = sig[int(np.searchsorted(sig, entry, side="left"))] if len(sig) else math.inf
 
     def room(last: _Train) -> bool:
@@ -434,7 +491,7 @@ def _simulate_station(
             vn = ph.max_next_speed(v, dt)
             vn = min(vn, line.limit_over(tr.x - length, tr.x))
             # lower limits ahead
-            for a, b, lim in line.limits:
+            for a, _b, lim in line.limits:
                 if a > tr.x and lim < vn:
                     d = a - tr.x
                     if d > 2000:
@@ -443,13 +500,15 @@ def _simulate_station(
             # the station stop
             if not tr.done_stop:
                 if moving:
+                    # MSStoppingPlace::getLastFreePos / fits: queue behind the stopped
+                    # trains; a place that does not fit is only a place to wait at
                     rears = [r for j, r in stopped_rears.items() if j != i]
-                    target = st.end
+                    target, tr.fits = st.end, True
                     if rears:
-                        cand = min(rears) - ph.min_gap_m
-                        target = cand if cand < st.end else st.end
-                        if tr.x > cand and tr.x <= st.end:  # already halted past it
-                            target = tr.x
+                        cand = min(rears) - ph.min_gap_m - NUMERICAL_EPS
+                        if cand < st.end:
+                            target = cand
+                            tr.fits = cand - st.start >= length / 2.0
                     tr.stop_at = target
                 else:
                     tr.stop_at = st.end
@@ -468,8 +527,10 @@ def _simulate_station(
                         if seen > ph.brake_gap(v, dt) + 1000.0:
                             break
                         nb = k + 1  # block after the signal: (sig[k], sig[k+1]]
-                        upper = sig[nb] if nb < len(sig) else math.inf
-                        occupied = pred.x > s_pos and rear < upper
+                        upper = sig[nb] if nb < len(sig) else line.length
+                        occupied = any(
+                            s_pos < o.x <= line.length and o.x - length < upper for o in trains[:i]
+                        )
                         if occupied:
                             if seen - 0.0 >= ph.brake_gap(v, dt):
                                 vn = min(vn, ph.stop_speed(seen - STOPLINE_GAP_M, v, dt))
@@ -502,6 +563,7 @@ def _simulate_station(
                 and tr.v <= HALTING_MPS
                 and tr.stop_at - tr.x < POSITION_EPS
                 and tr.x >= st.start
+                and tr.fits
             ):
                 # SUMO: the first movement comes ``duration`` after the arrival step
                 tr.dwell_left = dwell - dt
@@ -539,8 +601,10 @@ def independent_cycle(line: Line, st: Station, moving: bool) -> tuple[float, str
     waited = sorted(trains[-2].waited_at)
     sig = np.array(line.signals)
     if origin:
-        what = "insertion at departPos after the block is free" if not moving else (
-            "insertion at departPos minGap behind the previous train"
+        what = (
+            "insertion at departPos after the block is free"
+            if not moving
+            else ("insertion at departPos minGap behind the previous train")
         )
     elif moving:
         what = f"{group} train(s) queue into the platform, following at absolute braking distance"
@@ -551,3 +615,260 @@ def independent_cycle(line: Line, st: Station, moving: bool) -> tuple[float, str
             names.append(f"{where} signal {_signal_name(line, k)}")
         what = (" + ".join(names) or "no signal stop") + " + clearing the platform block"
     return cycle, f"{what} + dwell {st.dwell_s:g} s"
+
+
+# ---------------------------------------------------------------------------------------------
+# Virtual coupling: convoys whose followers run vc_traci's own controller
+# ---------------------------------------------------------------------------------------------
+def _simulate_vc(
+    line: Line,
+    st: Station,
+    size: int,
+    policy: str,
+    moving: bool,
+    n_convoys: int = 6,
+    t_max: float = 3000.0,
+) -> list[list[float]]:
+    """Pass times at ``st`` of every train of ``n_convoys`` queued convoys of ``size`` trains.
+
+    Leaders: SUMO's Rail model with the line's signalling (fixed block: a block is occupied by
+    any train of another convoy; moving block: :meth:`RailPhysics.follow_speed` behind the
+    previous convoy's last train). Followers: :class:`FollowerStep` with the scenario's
+    controller, exactly as the plugin steps them (track limit over the train, no stops under
+    the ``convoy`` policy; the ``sequential`` policy's :class:`StationStops` at the platform's
+    stop point). The convoys enter the section at rest, the followers ``d0`` apart.
+    """
+    from ..control import stopping, train
+    from ..control.channel import T2TChannel
+    from ..control.controller import FollowerController
+    from ..control.follower_step import FollowerStep
+
+    ph, dt = line.physics, line.step_s
+    tp, cparams = line.followers["params"], line.followers["controller"]
+    length, d0 = ph.length_m, cparams.d0_m
+    line_x = st.end + PASS_BEYOND_M
+    sig = np.array(line.signals)
+    home = int(np.searchsorted(sig, st.start, side="right")) - 1
+    origin = st.start <= line.depart_pos <= st.end + POSITION_EPS
+    if origin:
+        entry = line.depart_pos
+    elif moving:
+        entry = max(st.start - 1500.0, 0.0)
+    else:
+        entry = sig[max(home - 2, 0)] - STOPLINE_GAP_M if home >= 0 else 0.0
+    first_sig = sig[int(np.searchsorted(sig, entry, side="left"))]
+    m = size - 1
+    nf = n_convoys * m
+    fparams = train.TrainArrays.stack([tp] * nf)
+    controller = FollowerController(cparams, fparams, [length] * nf, [tp.emergency_brake] * nf)
+    fstep = FollowerStep(controller, T2TChannel(nf, dt))
+    stops = None
+    if policy == "sequential" and nf:
+        stops = stopping.StationStops(
+            np.full((nf, 1), st.end), np.full((nf, 1), st.dwell_s), np.full(nf, tp.service_brake)
+        )
+    # state of all trains: index c * size + k
+    n = n_convoys * size
+    x = np.array(
+        [entry - k * (length + d0) - 1e4 * (c + 1) for c in range(n_convoys) for k in range(size)]
+    )
+    v = np.zeros(n)
+    a = np.zeros(n)
+    inserted = np.zeros(n_convoys, bool)
+    leaders = [_Train(x=x[c * size]) for c in range(n_convoys)]
+    passed = np.full(n, np.nan)
+    fol = np.array([c * size + k for c in range(n_convoys) for k in range(1, size)], int)
+    pred = fol - 1
+    t = 0.0
+    while t < t_max:
+        c_new = int(np.argmin(inserted)) if not inserted.all() else -1
+        if c_new >= 0:
+            ok = c_new == 0
+            if not ok:
+                last = c_new * size - 1
+                rear = x[last] - length
+                ok = (
+                    rear > first_sig
+                    if (origin and not moving)
+                    else (rear - ph.min_gap_m > entry + (0.0 if origin else 1.0))
+                )
+            if ok:
+                inserted[c_new] = True
+                for k in range(size):
+                    x[c_new * size + k] = entry - k * (length + d0)
+                    v[c_new * size + k] = 0.0
+                leaders[c_new] = _Train(x=entry, stop_at=entry if origin else st.end)
+        vn = v.copy()
+        # leaders
+        for c in range(n_convoys):
+            if not inserted[c]:
+                continue
+            tr = leaders[c]
+            i = c * size
+            tr.x, tr.v = x[i], v[i]
+            if tr.dwell_left is not None:
+                vn[i] = 0.0
+                continue
+            w = ph.max_next_speed(tr.v, dt)
+            w = min(w, line.limit_over(tr.x - length, tr.x))
+            for lo, _, lim in line.limits:
+                if lo > tr.x and lim < w:
+                    if lo - tr.x > 2000:
+                        break
+                    w = min(w, ph.free_speed(lo - tr.x, lim, dt))
+            if not tr.done_stop:
+                tr.stop_at = st.end
+                w = min(w, ph.stop_speed(st.end - tr.x, tr.v, dt))
+            if c > 0 and inserted[c - 1]:
+                lo_i, hi_i = (c - 1) * size, c * size  # the previous convoy
+                if moving:
+                    rear = x[hi_i - 1] - length
+                    w = min(w, ph.follow_speed(rear - tr.x - ph.min_gap_m, tr.v, dt))
+                else:
+                    fronts, rears = x[lo_i:hi_i], x[lo_i:hi_i] - length
+                    k = int(np.searchsorted(sig, tr.x + 1e-9, side="left"))
+                    while k < len(sig):
+                        seen = sig[k] - tr.x
+                        if seen > ph.brake_gap(tr.v, dt) + 1000.0:
+                            break
+                        upper = sig[k + 1] if k + 1 < len(sig) else line.length
+                        if np.any((fronts > sig[k]) & (fronts <= line.length) & (rears < upper)):
+                            if seen >= ph.brake_gap(tr.v, dt):
+                                w = min(w, ph.stop_speed(seen - STOPLINE_GAP_M, tr.v, dt))
+                            break
+                        k += 1
+            vn[i] = max(w, ph.min_next_speed(tr.v, dt))
+        # followers (all at once, as the plugin does)
+        if nf:
+            limit = np.array([min(line.limit_over(x[j] - length, x[j]), ph.vmax) for j in fol])
+            cap = None if stops is None else stops.update(t, x[fol], v[fol])
+            res = fstep.step(
+                t,
+                x[fol],
+                v[fol],
+                x[pred],
+                v[pred],
+                a[pred],
+                speed_limit_mps=limit,
+                accel_cap_mps2=cap,
+            )
+            live = inserted[fol // size]
+            vn[fol] = np.where(live, res.speed_next_mps, 0.0)
+        live_all = np.repeat(inserted, size)
+        x0 = x.copy()
+        for c in range(n_convoys):
+            tr = leaders[c]
+            if inserted[c] and tr.dwell_left is not None:
+                tr.dwell_left -= dt
+                if tr.dwell_left <= 1e-9:
+                    tr.dwell_left = None
+                    tr.done_stop = True
+        a = np.where(live_all, (vn - v) / dt, 0.0)
+        v = np.where(live_all, vn, v)
+        x = np.where(live_all, x + v * dt, x)
+        cross = live_all & np.isnan(passed) & (x0 <= line_x) & (x > line_x)
+        if cross.any():
+            frac = (line_x - x0[cross]) / (x[cross] - x0[cross])
+            passed[cross] = t + dt * frac
+        t += dt
+        for c in range(n_convoys):
+            tr = leaders[c]
+            i = c * size
+            tr.x, tr.v = x[i], v[i]
+            # a stop is reached at the stop point, or (moving block) wherever the leader
+            # halts on the platform behind another train, if half of it is on the platform
+            # (seen in SUMO 1.28: a convoy's leader dwells at 125 m behind the previous
+            # convoy's follower standing at 235 m, or at 235 m behind a sequential follower
+            # dwelling at 345 m; a train halted at 15 m does not dwell)
+            halted_in_platform = moving and st.start + length / 2.0 <= tr.x <= st.end
+            if (
+                inserted[c]
+                and not tr.done_stop
+                and tr.dwell_left is None
+                and tr.v <= HALTING_MPS
+                and (tr.stop_at - tr.x < POSITION_EPS or halted_in_platform)
+            ):
+                tr.dwell_left = st.dwell_s - dt
+        if inserted.all() and not np.isnan(passed[-1]):
+            break
+    return [list(passed[c * size : (c + 1) * size]) for c in range(n_convoys)]
+
+
+def _origin(line: Line, st: Station) -> bool:
+    return st.start <= line.depart_pos <= st.end + POSITION_EPS
+
+
+def station_headways(folder: str | Path, mode: str, signalling: str = "fixed_block", stations=None):
+    """Theoretical minimum headway per station (route order) of a scenario folder.
+
+    Columns: ``station, position_m`` (platform end along the route), ``cycle_s`` (the
+    shortest time per convoy cycle; for independent trains the headway), ``trains_per_cycle``,
+    ``trains_per_h``, ``convoys_per_h``, ``within_convoy_s`` (VC: the mean front-to-front pass
+    interval of consecutive trains of one convoy) and ``binding`` (what limits the cycle).
+
+    ``fixed_block`` / ``moving_block``: every vehicle an independent train. ``virtual_coupling``:
+    convoys of the size of the folder's ``[convoys]``, with its ``station_policy``, separated by
+    ``signalling`` (the leader obeys it; the convoy clears blocks as one long train).
+    ``stations`` (ids) restricts the table to those stations.
+    """
+    import pandas as pd
+
+    if mode not in MODES:
+        raise ValueError(f"mode must be one of {MODES}, got {mode!r}")
+    if signalling not in ("fixed_block", "moving_block"):
+        raise ValueError(f"signalling must be fixed_block or moving_block, got {signalling!r}")
+    line = read_line(folder)
+    rows = []
+    for st in line.stations:
+        if stations is not None and st.id not in stations:
+            continue
+        within = math.nan
+        if mode in ("fixed_block", "moving_block") or line.convoy_size < 2:
+            moving = mode == "moving_block" or (
+                mode == "virtual_coupling" and signalling == "moving_block"
+            )
+            cycle, binding = independent_cycle(line, st, moving)
+            n = 1
+        else:
+            n = line.convoy_size
+            moving = signalling == "moving_block"
+            passes = _simulate_vc(line, st, n, line.station_policy, moving)
+            leaders = [c[0] for c in passes if not math.isnan(c[0])]
+            cycle = _steady_interval(leaders, 2)  # two convoys may share a platform
+            last = passes[-1]
+            within = float(np.mean(np.diff(last))) if not np.isnan(last).any() else math.nan
+            if _origin(line, st):
+                entry = "insertion of the convoy at departPos"
+            else:
+                entry = f"{signalling.replace('_', ' ')} between convoys"
+            if line.station_policy == "convoy":
+                binding = (
+                    f"{entry} + one dwell {st.dwell_s:g} s for {n} trains + clearing {n} trains"
+                )
+            else:
+                binding = f"{entry} + {n} sequential dwells of {st.dwell_s:g} s"
+        rows.append(
+            {
+                "station": st.id,
+                "position_m": round(st.end, 3),
+                "cycle_s": round(cycle, 3),
+                "trains_per_cycle": n,
+                "trains_per_h": round(n * 3600.0 / cycle, 3),
+                "convoys_per_h": round(3600.0 / cycle, 3),
+                "within_convoy_s": round(within, 3),
+                "binding": binding,
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def bottleneck(table) -> dict:
+    """The station with the fewest trains per hour: the line's capacity in saturation."""
+    row = table.loc[table["trains_per_h"].idxmin()]
+    return {
+        "station": row["station"],
+        "trains_per_h": float(row["trains_per_h"]),
+        "convoys_per_h": float(row["convoys_per_h"]),
+        "cycle_s": float(row["cycle_s"]),
+        "binding": row["binding"],
+    }
