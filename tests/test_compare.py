@@ -34,7 +34,7 @@ def test_saturated_scenario_loads_and_keeps_convoys(metro_copy, tmp_path):
     assert all(sat.vehicles[v].depart == 0.0 for c in sat.convoys for v in c)
     assert sat.delays and all(d.tau_s == 0.4 for d in sat.delays)
     # 4 trains of 100 m standing 10 m apart + 10 m margin: every platform 440 m long.
-    assert set(_platforms(folder).values()) == {pytest.approx(440.0, abs=0.01)}
+    assert list(_platforms(folder).values()) == pytest.approx([440.0] * 12, abs=0.01)
     fb = load_scenario(write_saturated_scenario(s, tmp_path / "fb", "fixed_block", 2))
     assert len(fb.vehicles) == 6
 
@@ -47,8 +47,8 @@ def test_platform_rules_give_every_mode_the_same_platforms(metro_copy, tmp_path)
         lengths = set()
         for mode in ("fixed_block", "moving_block"):
             folder = write_saturated_scenario(s, tmp_path / rule / mode, mode, 2, platforms=rule)
-            lengths |= set(_platforms(folder).values())
-        assert lengths == {pytest.approx(length)}
+            lengths |= {round(v, 3) for v in _platforms(folder).values()}
+        assert lengths == {length}
     # A convoy on train-long platforms under the convoy policy does not fit: a load error.
     folder = write_saturated_scenario(s, tmp_path / "vc", "virtual_coupling", 2, platforms="train")
     with pytest.raises(ConfigError, match=r"convoys\[0\].*320 m long.*platform 'S01'.*110 m"):

@@ -30,6 +30,7 @@ from ..config import load_scenario
 from ..errors import ConfigError
 from . import theory
 from .capacity import MODES, run_in_child, write_saturated_scenario
+from .isolation import run_json_child
 
 PLATFORM_CHOICES = ("train", "convoy", "both")
 MIN_PASSES = 30
@@ -50,6 +51,7 @@ COMPARISON_COLUMNS = [
     "theory_bottleneck_station",
     "theory_binding",
     "n_convoys",
+    "attempts",
     "reliable",
     "collisions",
     "min_rbd_margin_m",
@@ -119,6 +121,39 @@ def _initial_convoys(size: int, min_passes: int) -> int:
     return max(3, math.ceil((min_passes + 40) / size) + 1)
 
 
+def theory_in_child(folder, mode: str, signalling: str):
+    """:func:`theory.station_headways` in a child interpreter, so that the theory of several
+    jobs runs in parallel like their simulations."""
+    import pandas as pd
+
+    records = run_json_child(
+        "vc_traci.studies.theory", [str(folder), mode, signalling], f"theory of {mode}"
+    )
+    return pd.DataFrame(records)
+
+
+def demand_for(passes_csv: Path, warmup_s: float, min_passes: int, size: int) -> int:
+    """Convoys a saturated run needs so that every station has ``min_passes`` passes after
+    the warm-up, from a run that had too few: the trains that pass a station before the
+    warm-up do so whatever follows them (extrapolated at the station's rate where the run
+    ran out of trains before the warm-up), and two more convoys cover the cut to whole
+    cycles."""
+    import pandas as pd
+
+    from analysis import metrics
+
+    passes = pd.read_csv(passes_csv)
+    need = 0.0
+    for _, g in passes.groupby("station"):
+        t = g["time"].to_numpy()
+        before = float((t < warmup_s).sum())
+        if before == len(t):  # exhausted before the warm-up: extrapolate
+            rate = metrics.rate_per_h(t)
+            before = rate * (warmup_s - t.min()) / 3600.0 if rate == rate else before
+        need = max(need, before + min_passes)
+    return math.ceil(1.05 * need / size) + 2
+
+
 def run_job(
     job: Job,
     scenario,
@@ -147,8 +182,8 @@ def run_job(
         fewest = min((st["passes"] for st in stations), default=0)
         if fewest >= min_passes or attempt == MAX_ATTEMPTS:
             break
-        n += math.ceil(1.2 * (min_passes - fewest) / job.convoy_size) + 1
-    table = theory.station_headways(folder, job.mode, vc_signalling)
+        n = max(n + 1, demand_for(run_dir / "passes.csv", warm, min_passes, job.convoy_size))
+    table = theory_in_child(folder, job.mode, vc_signalling)
     th = theory.bottleneck(table)
     theory_of = dict(zip(table["station"], table["trains_per_h"], strict=True))
     for st in stations:
@@ -169,6 +204,7 @@ def run_job(
         "theory_bottleneck_station": th["station"],
         "theory_binding": th["binding"],
         "n_convoys": n,
+        "attempts": attempt,
         "reliable": cap["reliable"],
         "collisions": summary["collisions"],
         "min_rbd_margin_m": summary["min_rbd_margin_m"],

@@ -872,3 +872,10 @@ def bottleneck(table) -> dict:
         "cycle_s": float(row["cycle_s"]),
         "binding": row["binding"],
     }
+
+
+if __name__ == "__main__":  # child entry point of vc_traci.studies.compare.theory_in_child
+    import json
+    import sys
+
+    print(json.dumps(station_headways(*sys.argv[1:4]).to_dict("records")))
