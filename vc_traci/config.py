@@ -685,10 +685,8 @@ def _convoys(
             convoys.append(tuple(v for _, v in sorted(groups[name])))
     seen: dict[str, int] = {}
     for i, c in enumerate(convoys):
-        if len(c) < 2:
-            raise ConfigError(
-                f"convoys[{i}]", f"a convoy needs at least 2 trains, got {list(c)}", source
-            )
+        if not c:  # one train: a convoy without followers (an independent train)
+            raise ConfigError(f"convoys[{i}]", "a convoy needs at least 1 train, got []", source)
         for j, t in enumerate(c):
             if t in seen:
                 where = "twice in this convoy" if seen[t] == i else "in two convoys"

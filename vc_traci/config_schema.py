@@ -299,7 +299,7 @@ KEYS: tuple[Key, ...] = (
         "array of arrays of strings",
         "vehicle ids",
         COMPUTED,
-        "each inner array is one convoy, leader first, at least 2 trains",
+        "each inner array is one convoy, leader first (one train alone: no followers)",
         default_text="none",
     ),
     Key(

@@ -71,6 +71,7 @@ def write_saturated_scenario(
     controller_overrides: dict | None = None,
     delays_tau_s: float | None = None,
     headway_s: float | None = None,
+    platforms: str | None = None,
 ) -> Path:
     """Write a scenario folder with a saturated demand for ``mode``; return the folder.
 
@@ -86,8 +87,8 @@ def write_saturated_scenario(
     files, vehicles, shared = _route_elements(scenario)
     template = [vehicles[v] for v in scenario.convoys[0]]
     size = convoy_size or len(template)
-    if size < 2:
-        raise ConfigError("convoy_size", f"must be >= 2, got {size}")
+    if size < 1:
+        raise ConfigError("convoy_size", f"must be >= 1, got {size}")
     lead_pos = float(template[0].get("departPos", "0"))
     d0_m = float((controller_overrides or {}).get("d0_m", scenario.controller.d0_m))
     # Front positions of a convoy standing d0 apart, each train with its own vType's length.
@@ -96,6 +97,12 @@ def write_saturated_scenario(
         for k in range(size)
     ]
     fronts = [lead_pos - sum(lengths[:k]) - k * d0_m for k in range(size)]
+    if mode == "virtual_coupling" and fronts[-1] < 0:  # SUMO counts it from the lane's end
+        raise ConfigError(
+            "convoy_size",
+            f"{size} trains {d0_m:g} m apart do not fit behind the leader's departPos "
+            f"{lead_pos:g} m (the last would start at {fronts[-1]:g} m)",
+        )
 
     out_dir.mkdir(parents=True, exist_ok=True)
     root = ET.Element("routes")
