@@ -12,7 +12,17 @@ import pandas as pd  # noqa: E402
 
 from vc_traci import atomic  # noqa: E402
 
-PLOTTED = ("convoy_size", "tau_s", "d0_m", "eps_c_s", "headway_s", "station_policy")
+PLOTTED = (
+    "mode",
+    "convoy_size",
+    "tau_s",
+    "d0_m",
+    "eps_c_s",
+    "headway_s",
+    "station_policy",
+    "signalling",
+    "platforms",
+)
 
 
 def plot_sweep(out_dir: str | Path) -> list[Path]:

@@ -1,6 +1,8 @@
 """Sweep spec validation and resume: finished runs are never repeated."""
 
 import csv
+import subprocess
+import sys
 
 import pytest
 
@@ -65,26 +67,15 @@ def test_resume_skips_finished_runs(tmp_path, metro_copy):
     assert (again["skipped"], again["ran"]) == (2, 0)
 
 
-def test_sweep_on_a_dask_cluster(tmp_path, metro_copy):
-    """Runs go to a Dask scheduler (optional extra; skipped without dask.distributed)."""
-    distributed = pytest.importorskip("dask.distributed")
-    spec_path = write_spec(tmp_path, metro_copy)
-    with distributed.LocalCluster(
-        n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
-    ) as cluster:
-        r = sweep.run_sweep(
-            spec_path, tmp_path / "dask", scheduler=cluster.scheduler_address, progress=False
-        )
-    assert (r["ran"], r["failed"]) == (2, [])
-    assert len(sweep.read_results(tmp_path / "dask" / "results.csv")) == 2
-
-
 @pytest.mark.parametrize(
     "text, message",
     [
         (SPEC + "signalling = ['moving_block']\n", None),  # documented: must be accepted
         (SPEC.replace("[2, 3]", "[2.5]"), r"grid\.convoy_size\[0\]: must be an integer"),
-        (SPEC.replace("[2, 3]", "[1]"), r"grid\.convoy_size\[0\]: must be >= 2"),
+        (SPEC.replace("[2, 3]", "[0]"), r"grid\.convoy_size\[0\]: must be >= 1"),
+        (SPEC + "mode = ['flying']\n", r"grid\.mode\[0\]: must be one of"),
+        (SPEC + "platforms = ['huge']\n", r"grid\.platforms\[0\]: must be one of"),
+        (SPEC + "signalling = ['radio']\n", r"grid\.signalling\[0\]: must be one of"),
         (SPEC + "station_policy = ['nope']\n", r"grid\.station_policy\[0\]: must be one of"),
         (SPEC + "tau_s = [nan]\n", r"grid\.tau_s\[0\]: must be a finite number, got nan"),
         (SPEC.replace("n_convoys = 3", "n_convoys = 2.5"), r"n_convoys: must be an integer"),
@@ -100,3 +91,107 @@ def test_spec_is_strict(tmp_path, metro_copy, text, message):
     else:
         with pytest.raises(ConfigError, match=message):
             sweep.load_spec(path)
+
+
+GRID_SPEC = """scenario = "{scenario}"
+duration_s = 200.0
+n_convoys = 2
+[grid]
+mode = ["fixed_block", "moving_block", "virtual_coupling"]
+convoy_size = [1, 2]
+platforms = ["train", "convoy"]
+"""
+
+
+def test_grid_over_mode_convoy_size_and_platforms_runs(tmp_path, metro_copy):
+    """mode is a grid key, convoy_size 1 is independent trains (a VC convoy of one has no
+    followers), platforms is passed on; every point validates and runs."""
+    from vc_traci.config import load_scenario
+
+    spec_path = write_spec(tmp_path, metro_copy, GRID_SPEC)
+    points = sweep.check_points(sweep.load_spec(spec_path))
+    assert len(points) == 12 and len({p["run_id"] for p in points}) == 12
+    one = next(p for p in points if p["mode"] == "virtual_coupling" and p["convoy_size"] == 1)
+    folder = sweep.point_scenario(load_scenario(metro_copy), one, tmp_path / "one")
+    alone = load_scenario(folder)  # [convoys] explicit with single-train lists loads
+    assert [len(c) for c in alone.convoys] == [1, 1] and alone.predecessor == {}
+
+    out = tmp_path / "out"
+    r = sweep.run_sweep(spec_path, out, workers=2, progress=False)
+    assert (r["runs"], r["ran"], r["failed"]) == (12, 12, [])
+    rows = sweep.read_results(out / "results.csv")
+    assert sorted(r["run_id"] for r in rows) == sorted(p["run_id"] for p in points)
+    assert list(rows[0])[:6] == [
+        "run_id",
+        "mode",
+        "duration_s",
+        "n_convoys",
+        "convoy_size",
+        "platforms",
+    ]
+    for row in rows:
+        assert row["collisions"] == "0" and float(row["trains_per_h"]) > 0
+        assert row["bottleneck_station"].startswith("S")
+        assert 0 < float(row["bottleneck_trains_per_h"]) <= float(row["trains_per_h"])
+    assert (out / "throughput_vs_mode.png").is_file()
+
+
+def test_line_capacity_is_the_slowest_station():
+    stations = [
+        {"station": "S01", "trains_per_h": 30.0},
+        {"station": "S02", "trains_per_h": 24.5},
+        {"station": "S03", "trains_per_h": None},
+    ]
+    assert sweep.line_capacity({"stations": stations}) == {
+        "bottleneck_station": "S02",
+        "bottleneck_trains_per_h": 24.5,
+    }
+    assert sweep.line_capacity({"stations": stations[2:]})["bottleneck_station"] is None
+
+
+def test_signalling_applies_to_vc_convoys():
+    moving = ["--railsignal-moving-block", "true"]
+    vc = {"mode": "virtual_coupling"}
+    assert sweep.point_sumo_args(vc) == []
+    assert sweep.point_sumo_args({**vc, "signalling": "moving_block"}) == moving
+    assert sweep.point_sumo_args({"mode": "moving_block"}) == moving
+    # Not an error, it just does not matter: independent trains follow their mode's signals.
+    assert sweep.point_sumo_args({"mode": "fixed_block", "signalling": "moving_block"}) == []
+
+
+@pytest.mark.parametrize(
+    "grid, message",
+    [
+        ("convoy_size = [2, 0]", r"grid\.convoy_size\[1\]: must be >= 1"),
+        ("mode = ['virtual_coupling', 'flying']", r"grid\.mode\[1\]: must be one of"),
+        ("platforms = ['train', 'huge']", r"grid\.platforms\[1\]: must be one of"),
+        # 6 trains 10 m apart do not fit behind the leader's departPos 440 m: cannot generate.
+        ("convoy_size = [2, 6]", r"grid\.convoy_size: at grid point convoy_size=6: 6 trains"),
+        # A generated scenario that does not load: d0_m > 0 passes the grid, vc.toml wants >= 1e-3.
+        ("d0_m = [10.0, 0.0005]", r"grid: at grid point d0_m=0\.0005: its scenario does not load"),
+    ],
+)
+def test_a_bad_grid_point_stops_the_sweep_before_any_run(tmp_path, metro_copy, grid, message):
+    import re
+
+    from vc_traci.cli import main
+
+    text = f'scenario = "{metro_copy}"\nduration_s = 100.0\nn_convoys = 2\n[grid]\n{grid}\n'
+    spec_path = tmp_path / "spec.toml"
+    spec_path.write_text(text)
+    out = tmp_path / "out"
+    proc = subprocess.run(
+        [sys.executable, "-m", "vc_traci", "sweep", str(spec_path), "--out", str(out)],
+        capture_output=True,
+        text=True,
+    )
+    assert proc.returncode == 2, proc.stderr
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith(f"error: {spec_path}: "), proc.stderr
+    assert re.search(message, lines[0]), lines[0]
+    assert not out.exists()
+    # run_sweep itself (no CLI) checks the whole grid before it writes anything too.
+    with pytest.raises(ConfigError, match=message):
+        sweep.run_sweep(spec_path, out, progress=False)
+    assert not (out / "results.csv").exists()
+    assert main(["sweep", str(spec_path), "--out", str(out)]) == 2

@@ -238,9 +238,11 @@ def _cmd_compare(args) -> int:
 
 
 def _cmd_sweep(args) -> int:
-    from .studies.sweep import load_spec, run_sweep
+    from .studies.sweep import check_points, load_spec, run_sweep
 
-    load_spec(args.spec)  # a bad spec is reported before anything is written
+    # A bad spec or grid point (its scenario generated and loaded, cheap) is reported before
+    # anything is written; run_sweep checks again (it is also called without the CLI).
+    check_points(load_spec(args.spec))
     _check_out(args.out)
     r = run_sweep(
         args.spec,

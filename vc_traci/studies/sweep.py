@@ -4,16 +4,23 @@ Spec (TOML)::
 
     scenario = "sumo_scenarios/metro_line"   # relative to the spec file
     duration_s = 1800.0
-    mode = "virtual_coupling"                 # or fixed_block, moving_block
+    mode = "virtual_coupling"                 # default of runs whose grid has no mode
     n_convoys = 30                            # saturation: convoys queued at the origin
     [grid]                                    # every combination is one run
-    convoy_size = [2, 3, 4]
+    mode = ["fixed_block", "moving_block", "virtual_coupling"]
+    convoy_size = [1, 2, 3, 4]                # 1: independent trains
     tau_s = [0.0, 0.4]
     d0_m = [10.0]
     eps_c_s = [5.0]
     headway_s = [0.0]                         # 0: saturated; > 0: one convoy every headway_s
     station_policy = ["convoy", "sequential"]
     signalling = ["fixed_block"]             # between VC convoys; or "moving_block"
+    platforms = ["train", "convoy", "as_is"]
+
+Before the first run, every grid point's scenario is generated in a temporary folder and loaded
+(no SUMO), so a bad point fails the sweep with one line and nothing is run. Parameters that do
+not apply to a point's mode (``station_policy``, ``signalling``, ``tau_s`` without VC) are not
+errors: they just make no difference.
 
 Each finished run appends one row (its parameters, then its metrics) to ``DIR/results.csv`` at
 once, so a killed sweep loses only the runs in flight; the same command skips every run already
@@ -35,9 +42,12 @@ from pathlib import Path
 from .. import checks
 from ..config import STATION_POLICIES, _read_toml
 from ..errors import ConfigError, VcTraciError
-from .isolation import run_json_child
+from .capacity import MODES, SIGNALLING
+from .isolation import exit_with_parent, run_json_child
 
+PLATFORMS = ("train", "convoy", "as_is")
 GRID_KEYS = {
+    "mode": str,
     "convoy_size": int,
     "tau_s": float,
     "d0_m": float,
@@ -47,10 +57,12 @@ GRID_KEYS = {
     "class_k": str,
     "n_convoys": int,
     "signalling": str,
+    "platforms": str,
 }
 # Each grid value: (low, low excluded, high) for numbers, the choices for strings.
 GRID_RANGES = {
-    "convoy_size": (2, False, 100),
+    "mode": MODES,
+    "convoy_size": (1, False, 100),
     "tau_s": (0.0, False, checks.MAX_TIME_S),
     "d0_m": (0.0, True, 1e4),
     "eps_c_s": (0.0, True, 1e4),
@@ -58,7 +70,8 @@ GRID_RANGES = {
     "n_convoys": (1, False, 10_000),
     "station_policy": STATION_POLICIES,
     "class_k": ("square", "signed_square", "linear"),
-    "signalling": ("fixed_block", "moving_block"),
+    "signalling": SIGNALLING,
+    "platforms": PLATFORMS,
 }
 METRICS = [
     "trains_per_h",
@@ -70,7 +83,11 @@ METRICS = [
     "infeasible_steps",
     "wall_s",
     "sim_s",
+    "bottleneck_station",
+    "bottleneck_trains_per_h",
 ]
+MAX_RESUBMITS = 3  # a run lost with its Dask worker is submitted again at most this often
+PARAMS = ["run_id", "mode", "duration_s", "n_convoys"]  # then the other grid keys, sorted
 SPEC_KEYS = {"scenario", "duration_s", "mode", "n_convoys", "grid"}
 
 
@@ -89,8 +106,6 @@ def load_spec(path: str | Path) -> dict:
     if "duration_s" not in data:
         raise ConfigError("duration_s", "missing", src)
     duration = checks.number(data["duration_s"], "duration_s", src, lo=0.0, lo_open=True, hi=1e6)
-    from .capacity import MODES
-
     mode = checks.string(data.get("mode", "virtual_coupling"), "mode", src, MODES)
     n_convoys = checks.number(
         data.get("n_convoys", 30), "n_convoys", src, lo=1, hi=10_000, integer=True
@@ -150,21 +165,18 @@ def run_id(point: dict) -> str:
     return hashlib.sha1(body.encode()).hexdigest()[:12]
 
 
-def run_point(scenario_path: str, point: dict, work_dir: str) -> dict:
-    """One run of the grid (call in a fresh process: libsumo runs one simulation per process)."""
+def point_scenario(base, point: dict, folder: Path) -> Path:
+    """Write the scenario of one grid point (built from the loaded ``base``) into ``folder``."""
     from dataclasses import replace
 
-    from ..config import load_scenario
-    from ..sumo.runner import run_scenario
-    from .capacity import sumo_signalling_args, write_saturated_scenario
+    from .capacity import write_saturated_scenario
 
-    base = load_scenario(scenario_path)
     controller = {k: point[k] for k in ("d0_m", "eps_c_s", "class_k") if k in point}
     if "station_policy" in point:
         base = replace(base, station_policy=point["station_policy"])
-    folder = write_saturated_scenario(
+    return write_saturated_scenario(
         base,
-        Path(work_dir) / "scenario",
+        folder,
         point["mode"],
         int(point.get("n_convoys", 30)),
         convoy_size=int(point["convoy_size"]) if "convoy_size" in point else None,
@@ -172,15 +184,74 @@ def run_point(scenario_path: str, point: dict, work_dir: str) -> dict:
         controller_overrides=controller,
         delays_tau_s=float(point.get("tau_s", 0.0)) or None,
         headway_s=float(point.get("headway_s", 0.0)) or None,
+        platforms=point.get("platforms"),
     )
-    scenario = load_scenario(folder)
-    extra = sumo_signalling_args(point["mode"], point.get("signalling", "fixed_block"))
+
+
+def point_sumo_args(point: dict) -> list[str]:
+    """SUMO options of a point: its mode's signalling (``signalling`` applies to VC only)."""
+    from .capacity import sumo_signalling_args
+
+    return sumo_signalling_args(point["mode"], point.get("signalling", "fixed_block"))
+
+
+def check_points(spec: dict) -> list[dict]:
+    """The grid's points, each checked: its scenario is generated in a temporary folder and
+    loaded (no SUMO). A bad point raises a :class:`ConfigError` naming the spec file, the grid
+    field when the problem is one parameter's, and the point."""
+    from ..config import load_scenario
+
+    base = load_scenario(spec["scenario"])
+    points = grid_points(spec)
+    with tempfile.TemporaryDirectory(prefix="vc_sweep_check_") as tmp:
+        for p in points:
+            desc = ", ".join(f"{k}={p[k]}" for k in sorted(spec["grid"]))
+            try:
+                point_sumo_args(p)
+                folder = point_scenario(base, p, Path(tmp) / p["run_id"])
+            except ConfigError as err:  # cannot be generated, e.g. convoy_size too long
+                if err.field in spec["grid"]:
+                    field, problem = f"grid.{err.field}", err.problem
+                else:
+                    field, problem = "grid", f"{err.field}: {err.problem}"
+                raise ConfigError(
+                    field, f"at grid point {desc}: {problem}", spec["source"]
+                ) from None
+            try:
+                load_scenario(folder)
+            except ConfigError as err:
+                where = Path(err.source).name if err.source else "scenario"
+                raise ConfigError(
+                    "grid",
+                    f"at grid point {desc}: its scenario does not load "
+                    f"({where}: {err.field}: {err.problem})",
+                    spec["source"],
+                ) from None
+    return points
+
+
+def line_capacity(summary: dict) -> dict:
+    """The line's bottleneck: the station with the lowest trains/h (stations with a value)."""
+    rates = [(st["trains_per_h"], st["station"]) for st in summary["stations"]]
+    rates = [r for r in rates if r[0] is not None]
+    if not rates:
+        return {"bottleneck_station": None, "bottleneck_trains_per_h": None}
+    value, station = min(rates)
+    return {"bottleneck_station": station, "bottleneck_trains_per_h": value}
+
+
+def run_point(scenario_path: str, point: dict, work_dir: str) -> dict:
+    """One run of the grid (call in a fresh process: libsumo runs one simulation per process)."""
+    from ..config import load_scenario
+    from ..sumo.runner import run_scenario
+
+    folder = point_scenario(load_scenario(scenario_path), point, Path(work_dir) / "scenario")
     result = run_scenario(
-        scenario,
+        load_scenario(folder),
         Path(work_dir) / "out",
         vc=point["mode"] == "virtual_coupling",
         progress=False,
-        extra_sumo_args=extra + ["--no-warnings", "true"],
+        extra_sumo_args=point_sumo_args(point) + ["--no-warnings", "true"],
     )
     s = result.summary
     stations = [st for st in s["stations"] if st["trains_per_h"] is not None]
@@ -202,12 +273,15 @@ def run_point(scenario_path: str, point: dict, work_dir: str) -> dict:
         "infeasible_steps": s["infeasible_steps"],
         "wall_s": s["wall_s"],
         "sim_s": s["sim_s"],
+        **line_capacity(s),
     }
 
 
 def run_point_isolated(scenario_path: str, point: dict) -> dict:
-    """``run_point`` in a child interpreter (works inside daemonic Dask workers too)."""
-    with tempfile.TemporaryDirectory(prefix="vc_sweep_") as work:
+    """``run_point`` in a child interpreter (works inside daemonic Dask workers too). The child
+    ends itself when this process dies (a killed Dask worker leaves no orphan run behind)."""
+    # The child removes the folder itself (see the end of this module).
+    with tempfile.TemporaryDirectory(prefix="vc_sweep_", ignore_cleanup_errors=True) as work:
         return run_json_child(
             "vc_traci.studies.sweep",
             [scenario_path, json.dumps(point), work],
@@ -268,14 +342,20 @@ def run_sweep(
     scheduler: str | None = None,
     progress: bool = True,
 ) -> dict:
-    """Run every grid point not yet in ``out_dir/results.csv``; return counts and timing."""
+    """Run every grid point not yet in ``out_dir/results.csv``; return counts and timing.
+
+    The whole grid is checked first (:func:`check_points`): a bad point raises before anything
+    is written. On a Dask cluster a run lost with its worker (``KilledWorker``, once Dask's own
+    ``allowed-failures`` retries are used up) is submitted again, up to ``MAX_RESUBMITS`` times;
+    ``resubmitted`` counts those.
+    """
     import time
 
     spec = load_spec(spec_path)
+    points = check_points(spec)
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    points = grid_points(spec)
-    params = ["run_id", "mode", "duration_s", "n_convoys"] + sorted(spec["grid"])
+    params = PARAMS + [k for k in sorted(spec["grid"]) if k not in PARAMS]
     results = ResultsFile(out_dir / "results.csv", params + METRICS)
     done = {r["run_id"] for r in read_results(results.path)}
     todo = [p for p in points if p["run_id"] not in done]
@@ -286,30 +366,53 @@ def run_sweep(
         bar = tqdm(total=len(points), initial=len(points) - len(todo), desc="sweep", unit="run")
     t0 = time.perf_counter()
     failures = []
+    resubmitted = 0
 
     def finish(point, metrics):
+        if point["run_id"] in done:  # never two rows for one run
+            return
+        done.add(point["run_id"])
         results.append({**{k: point.get(k) for k in params}, **metrics})
         if bar is not None:
             bar.update(1)
 
     if scheduler:
         try:
-            from dask.distributed import Client
+            from dask.distributed import Client, KilledWorker
             from dask.distributed import as_completed as dask_completed
         except ImportError:
             raise ConfigError(
                 "--scheduler", "needs dask.distributed: pip install 'vc_traci[dask]'"
             ) from None
-        client = Client(scheduler)
-        futures = {
-            client.submit(run_point_isolated, spec["scenario"], p, pure=False): p for p in todo
-        }
-        for fut in dask_completed(futures):
-            try:
-                finish(futures[fut], fut.result())
-            except VcTraciError as err:
-                failures.append(str(err))
-        client.close()
+        with Client(scheduler) as client:
+            futures, lost = {}, {}
+            pending = dask_completed()
+
+            def submit(p):
+                fut = client.submit(run_point_isolated, spec["scenario"], p, pure=False)
+                futures[fut] = p
+                pending.add(fut)
+
+            for p in todo:
+                submit(p)
+            for fut in pending:
+                p = futures.pop(fut)
+                try:
+                    metrics = fut.result()
+                except KilledWorker:
+                    lost[p["run_id"]] = lost.get(p["run_id"], 0) + 1
+                    if lost[p["run_id"]] > MAX_RESUBMITS:
+                        failures.append(
+                            f"run {p['run_id']} lost: its worker died {lost[p['run_id']]} times"
+                        )
+                    else:
+                        resubmitted += 1
+                        submit(p)
+                    continue
+                except VcTraciError as err:
+                    failures.append(str(err))
+                    continue
+                finish(p, metrics)
     else:
         with ThreadPoolExecutor(max_workers=max(workers, 1)) as pool:
             futures = {pool.submit(run_point_isolated, spec["scenario"], p): p for p in todo}
@@ -328,6 +431,7 @@ def run_sweep(
         "skipped": len(points) - len(todo),
         "ran": len(todo),
         "failed": failures,
+        "resubmitted": resubmitted,
         "wall_s": time.perf_counter() - t0,
     }
 
@@ -335,8 +439,17 @@ def run_sweep(
 if __name__ == "__main__":  # child entry point of run_point_isolated
     from ..errors import VcTraciError as _E
 
+    # The child owns its work folder: it removes it when done, or when its parent (a sweep or
+    # a Dask worker) dies mid-run; a parent killed after the run cannot leave it behind.
+    work = sys.argv[3]
     try:
-        print(json.dumps(run_point(sys.argv[1], json.loads(sys.argv[2]), sys.argv[3])))
+        exit_with_parent(cleanup=work)  # inside: its SystemExit may come at once
+        metrics = run_point(sys.argv[1], json.loads(sys.argv[2]), work)
     except _E as err:
         print(f"error: {err}", file=sys.stderr)
         sys.exit(2)
+    finally:
+        import shutil
+
+        shutil.rmtree(work, ignore_errors=True)
+    print(json.dumps(metrics))

@@ -1,0 +1,136 @@
+"""A sweep on a real Dask cluster (two worker processes) survives a worker killed mid-run:
+every run ends up in results.csv exactly once, and the killed worker's run child does not
+outlive it."""
+
+import json
+import os
+import signal
+import threading
+import time
+from pathlib import Path
+
+import dask
+import psutil
+import pytest
+from dask.distributed import Client, LocalCluster
+
+from vc_traci.studies import sweep
+
+SPEC = """scenario = "{scenario}"
+duration_s = 900.0
+n_convoys = 3
+[grid]
+mode = ["fixed_block", "virtual_coupling"]
+convoy_size = [1, 2, 3]
+"""
+
+
+def young_long_run(pid: int, max_age_s: float = 0.5) -> psutil.Process | None:
+    """A run child (python -m vc_traci.studies.sweep) of worker ``pid`` that started less than
+    ``max_age_s`` ago on the grid's longest point (VC, convoys of 3: about 3 s at 900 s of
+    simulated time, ~1 s for the block modes), or None."""
+    try:
+        kids = psutil.Process(pid).children()
+    except psutil.NoSuchProcess:
+        return None
+    for k in kids:
+        try:
+            cmd = k.cmdline()
+            if "vc_traci.studies.sweep" not in cmd or time.time() - k.create_time() > max_age_s:
+                continue
+            point = json.loads(cmd[-2])
+        except (psutil.NoSuchProcess, IndexError, ValueError):
+            continue
+        if point["mode"] == "virtual_coupling" and point["convoy_size"] == 3:
+            return k
+    return None
+
+
+def running(proc: psutil.Process) -> bool:
+    """Still running: a zombie has ended (the orphan's new parent reaps it in its own time)."""
+    try:
+        return proc.status() != psutil.STATUS_ZOMBIE
+    except psutil.NoSuchProcess:
+        return False
+
+
+@pytest.mark.parametrize(
+    "allowed_failures",
+    [
+        pytest.param(3, id="dask-reschedules"),  # Dask's default: the task goes to another worker
+        pytest.param(0, id="sweep-resubmits"),  # KilledWorker at once: run_sweep submits again
+    ],
+)
+def test_dask_sweep_survives_a_killed_worker(tmp_path, metro_copy, allowed_failures):
+    spec_path = tmp_path / "spec.toml"
+    spec_path.write_text(SPEC.format(scenario=metro_copy))
+    ids = sorted(p["run_id"] for p in sweep.grid_points(sweep.load_spec(spec_path)))
+    out = tmp_path / "dask"
+    csv_path = out / "results.csv"
+    t0 = time.perf_counter()
+    with (
+        dask.config.set({"distributed.scheduler.allowed-failures": allowed_failures}),
+        LocalCluster(
+            n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
+        ) as cluster,
+        Client(cluster) as client,
+    ):
+        result, errors = {}, []
+
+        def target():
+            try:
+                result.update(
+                    sweep.run_sweep(
+                        spec_path, out, scheduler=cluster.scheduler_address, progress=False
+                    )
+                )
+            except BaseException as err:  # re-raised below, in the test's thread
+                errors.append(err)
+
+        thread = threading.Thread(target=target)
+        thread.start()
+        # Wait for a finished row and the longest run just started, then kill its worker.
+        pids = client.run(os.getpid)
+        victim = child = None
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline and thread.is_alive():
+            if sweep.read_results(csv_path):
+                young = {pid: young_long_run(pid) for pid in pids.values()}
+                young = {pid: k for pid, k in young.items() if k is not None}
+                if young:
+                    victim, child = next(iter(young.items()))
+                    break
+            time.sleep(0.02)
+        assert victim is not None, "the longest run was not seen starting after the first row"
+        work_dir = Path(child.cmdline()[-1])
+        rows_at_kill = len(sweep.read_results(csv_path))
+        os.kill(victim, signal.SIGKILL)
+        t_kill = time.monotonic()
+        # The run child ends itself (its parent is gone) long before its run could finish (> 2 s
+        # from here), and removes its work folder, which the dead worker cannot remove.
+        while running(child) and time.monotonic() - t_kill < 10:
+            time.sleep(0.02)
+        orphan_s = time.monotonic() - t_kill
+        assert orphan_s < 1.5, f"orphan run child lived {orphan_s:.1f} s"
+        assert not work_dir.exists(), "a killed run left its work folder"
+        thread.join(timeout=120)
+        assert not thread.is_alive(), "sweep did not finish"
+    if errors:
+        raise errors[0]
+    elapsed = time.perf_counter() - t0
+    rows = sweep.read_results(csv_path)
+    assert sorted(r["run_id"] for r in rows) == ids  # every run exactly once
+    assert result["failed"] == [] and result["ran"] == len(ids)
+    if allowed_failures == 0:
+        assert result["resubmitted"] >= 1  # the killed worker's run(s), lost and redone
+    for row in rows:
+        assert row["collisions"] == "0" and float(row["trains_per_h"]) > 0
+        assert float(row["bottleneck_trains_per_h"]) > 0
+    print(
+        f"\n[{allowed_failures=}] {elapsed:.1f} s; {rows_at_kill} row(s) when worker pid "
+        f"{victim} was killed; its run child ended {orphan_s:.2f} s later; resubmitted: "
+        f"{result['resubmitted']}; rows: {len(rows)}"
+    )
+    # A second call skips everything: nothing is lost or doubled on resume either.
+    again = sweep.run_sweep(spec_path, out, scheduler=None, progress=False)
+    assert (again["skipped"], again["ran"]) == (len(ids), 0)
