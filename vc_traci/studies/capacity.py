@@ -135,9 +135,16 @@ def write_saturated_scenario(
     for key in ("net-file", "additional-files"):
         for p in files[key]:
             shutil.copy2(p, out_dir / p.name)
+    shift_m = 0.0  # the first edge grows at its start when its platform is lengthened
     if platforms in ("train", "convoy"):
         need = platform_length_m(lengths, d0_m, platforms)
-        set_platform_lengths(out_dir, files, template[0], need, root)
+        shift_m = set_platform_lengths(out_dir, files, template[0], need, root)
+    if mode == "virtual_coupling" and fronts[-1] + shift_m < 0:  # SUMO: from the lane's end
+        raise ConfigError(
+            "convoy_size",
+            f"{size} trains {d0_m:g} m apart do not fit behind the leader's departPos "
+            f"{lead_pos + shift_m:g} m (the last would start at {fronts[-1] + shift_m:g} m)",
+        )
     adds = ",".join(p.name for p in files["additional-files"])
     cfg = (
         f'<configuration><input><net-file value="{files["net-file"][0].name}"/>'
@@ -198,10 +205,11 @@ def platform_length_m(lengths_m: list[float], d0_m: float, rule: str) -> float:
 
 def set_platform_lengths(
     out_dir: Path, files: dict, template: ET.Element, length_m: float, routes: ET.Element
-) -> None:
+) -> float:
     """Make every platform the template train stops at ``length_m`` long, ending where it
     ends now (the stop point); where its lane is too short, lengthen the station's track
-    (:func:`vc_traci.sumo.platforms.lengthen_platforms`)."""
+    (:func:`vc_traci.sumo.platforms.lengthen_platforms`). Returns how much the first route
+    edge grew at its start [m] (the vehicles' departPos are shifted by it)."""
     stations = [s.get("busStop") or s.get("trainStop") for s in template.findall("stop")]
     stations = [s for s in stations if s]
     adds = [out_dir / p.name for p in files["additional-files"]]
@@ -212,6 +220,12 @@ def set_platform_lengths(
         for stop in tree.getroot():
             if stop.tag not in ("trainStop", "busStop") or stop.get("id") not in stations:
                 continue
+            if stop.get("endPos") is None:
+                raise ConfigError(
+                    f"trainStop[{stop.get('id')!r}].endPos",
+                    "a platform rule needs the platform's end (its stop point) given",
+                    str(files["additional-files"][adds.index(path)]),
+                )
             end = float(stop.get("endPos"))
             if end + 1e-9 < length_m:
                 short[stop.get("id")] = length_m
@@ -227,6 +241,8 @@ def set_platform_lengths(
         edges = _route_edges(routes, template)
         shifts = lengthen_platforms(net, adds, edges, short, out_dir)
         _shift_depart_positions(out_dir / "saturated.rou.xml", shifts["edge_shift_m"], edges)
+        return shifts["edge_shift_m"].get(edges[0], 0.0) if edges else 0.0
+    return 0.0
 
 
 def _route_edges(routes: ET.Element, vehicle: ET.Element) -> list[str]:
