@@ -199,13 +199,27 @@ def line_capacity(stations: list[dict]) -> dict:
     }
 
 
-def warmup_from_passes(passes: pd.DataFrame, station_order: list[str]) -> float:
-    """Warm-up of a saturated run [s]: the first pass at the last station, when the line is
-    first occupied end to end (0 without passes there)."""
+def warmup_from_passes(passes: pd.DataFrame, station_order: list[str], batch: int = 5) -> float:
+    """Warm-up of a saturated run [s], detected at the last station, the last to settle.
+
+    Not before its first pass (the line is first occupied end to end); after that, the
+    start-up transient of its headways is cut by the MSER rule (White, 1997): with ``batch``
+    means X_1..X_k of consecutive headways, the truncation d minimising
+    sum_{i>d} (X_i - mean_d)^2 / (k - d)^2 over d <= k / 2. ``batch`` a multiple of the
+    traffic's pattern (the convoy size) keeps a periodic steady state flat. 0 without passes.
+    """
     if not station_order:
         return 0.0
-    last = passes.loc[passes["station"] == station_order[-1], "time"]
-    return float(last.min()) if len(last) else 0.0
+    t = np.sort(passes.loc[passes["station"] == station_order[-1], "time"].to_numpy(float))
+    if not len(t):
+        return 0.0
+    k = (len(t) - 1) // batch
+    if k < 4:
+        return float(t[0])
+    means = np.diff(t)[: k * batch].reshape(k, batch).mean(axis=1)
+    scores = [((means[d:] - means[d:].mean()) ** 2).sum() / (k - d) ** 2 for d in range(k // 2 + 1)]
+    d = int(np.argmin(scores))
+    return float(t[d * batch])
 
 
 def _stat(values, how=np.mean) -> float | None:

@@ -1,4 +1,6 @@
-"""Sweep figures: throughput against each swept parameter (mean over the others)."""
+"""Sweep figures: bottleneck throughput against each swept parameter (mean over the others),
+and the capacity curve (trains/h against convoy size per mode and platform rule) when the
+sweep varies the convoy size."""
 
 from __future__ import annotations
 
@@ -40,7 +42,11 @@ def plot_sweep(out_dir: str | Path) -> list[Path]:
         x = [str(i) for i in g.index]
         ax.plot(x, g["mean"], marker="o", label="mean over other parameters")
         ax.fill_between(x, g["min"], g["max"], alpha=0.2, label="min-max")
-        ax.set(xlabel=key, ylabel="throughput [trains/h]", title=f"Throughput vs {key}")
+        ax.set(
+            xlabel=key,
+            ylabel="bottleneck throughput [trains/h]",
+            title=f"Throughput vs {key}",
+        )
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
         fig.tight_layout()
@@ -48,4 +54,32 @@ def plot_sweep(out_dir: str | Path) -> list[Path]:
         atomic.save_figure(p, fig)
         plt.close(fig)
         paths.append(p)
+    curve = curve_from_results(df)
+    if curve is not None:
+        from .capacity_plots import plot_capacity_curve
+
+        atomic.write_csv(out_dir / "capacity_curve.csv", curve)
+        paths.append(plot_capacity_curve(curve, out_dir / "capacity_curve.png"))
     return paths
+
+
+def curve_from_results(df: pd.DataFrame) -> pd.DataFrame | None:
+    """Capacity curve rows (:data:`analysis.capacity_plots.CURVE_COLUMNS`) from a sweep's
+    results: means over the other parameters per (platforms, mode, convoy size); a point is
+    reliable only if all its runs are. None unless convoy_size takes several values."""
+    from .capacity_plots import CURVE_COLUMNS
+
+    if "convoy_size" not in df.columns or df["convoy_size"].nunique() < 2:
+        return None
+    df = df.assign(
+        mode=df["mode"] if "mode" in df.columns else "virtual_coupling",
+        platforms=df["platforms"] if "platforms" in df.columns else "as_is",
+    )
+    g = df.groupby(["platforms", "mode", "convoy_size"], sort=False)
+    curve = g.agg(
+        trains_per_h=("trains_per_h", "mean"),
+        theory_trains_per_h=("theory_trains_per_h", "mean"),
+        passes=("passes", "min"),
+        reliable=("reliable", "all"),
+    ).reset_index()
+    return curve[CURVE_COLUMNS]

@@ -2,6 +2,7 @@
 
 import math
 
+import numpy as np
 import pandas as pd
 import pytest
 
@@ -145,3 +146,24 @@ def test_warm_up_is_the_first_pass_at_the_last_station():
     )
     assert metrics.warmup_from_passes(passes, ["A", "B"]) == 500.0
     assert metrics.warmup_from_passes(passes, ["A", "C"]) == 0.0
+
+
+def test_warm_up_cuts_the_start_up_transient_of_the_last_station():
+    # 10 slow headways (63 s) settling into a period-3 pattern (41.1, 18.9, 61.5 s) = 40.5 s
+    # per train: the warm-up ends where the pattern starts, within one batch of 6.
+    slow = [63.0] * 10
+    pattern = [41.1, 18.9, 61.5] * 30
+    t = np.concatenate([[500.0], 500.0 + np.cumsum(slow + pattern)])
+    passes = pd.DataFrame({"station": "B", "train": [f"t{i}" for i in range(len(t))], "time": t})
+    warm = metrics.warmup_from_passes(passes, ["A", "B"], batch=6)
+    assert warm == t[12]  # the first whole batch of the pattern
+    (s,) = metrics.station_summary(passes, {}, ["B"], warmup_s=warm)
+    assert s["trains_per_h"] == pytest.approx(3600 * (len(t) - 13) / (t[-1] - t[12]))
+    # The window ends inside a period of the pattern: within one headway of 40.5 s per train.
+    assert s["trains_per_h"] == pytest.approx(3600 / 40.5, rel=1e-2)
+    # Without the cut the transient biases the rate low.
+    (s0,) = metrics.station_summary(passes, {}, ["B"], warmup_s=500.0)
+    assert s0["trains_per_h"] < 0.97 * 3600 / 40.5
+    # A steady series has no transient: the warm-up is its first pass.
+    steady = passes.assign(time=500.0 + 40.0 * np.arange(len(t)))
+    assert metrics.warmup_from_passes(steady, ["B"], batch=6) == 500.0

@@ -4,8 +4,10 @@ import csv
 import subprocess
 import sys
 
+import pandas as pd
 import pytest
 
+from analysis.__main__ import main as analysis_main
 from vc_traci.errors import ConfigError
 from vc_traci.studies import sweep
 
@@ -55,7 +57,7 @@ def test_resume_skips_finished_runs(tmp_path, metro_copy):
     out = tmp_path / "sweep"
     first = sweep.grid_points(sweep.load_spec(spec_path))[0]
     # A sweep killed after its first run: that row is in results.csv.
-    params = ["run_id", "mode", "duration_s", "n_convoys", "convoy_size"]
+    params = ["run_id", "mode", "duration_s", "n_convoys", "n_trains", "convoy_size"]
     rf = sweep.ResultsFile(out / "results.csv", params + sweep.METRICS)
     rf.append({**{k: first[k] for k in params}, "trains_per_h": -1.0})
     r = sweep.run_sweep(spec_path, out, workers=1, progress=False)
@@ -125,11 +127,12 @@ def test_grid_over_mode_convoy_size_and_platforms_runs(tmp_path, metro_copy):
     assert (r["runs"], r["ran"], r["failed"]) == (12, 12, [])
     rows = sweep.read_results(out / "results.csv")
     assert sorted(r["run_id"] for r in rows) == sorted(p["run_id"] for p in points)
-    assert list(rows[0])[:6] == [
+    assert list(rows[0])[:7] == [
         "run_id",
         "mode",
         "duration_s",
         "n_convoys",
+        "n_trains",
         "convoy_size",
         "platforms",
     ]
@@ -138,6 +141,11 @@ def test_grid_over_mode_convoy_size_and_platforms_runs(tmp_path, metro_copy):
         assert row["bottleneck_station"].startswith("S") and int(row["passes"]) > 0
         assert row["theory_trains_per_h"] == ""  # theory = false
     assert (out / "throughput_vs_mode.png").is_file()
+    # Sizes 1 and 2 per mode and platform rule: the capacity curve, also redrawn by analysis.
+    curve = pd.read_csv(out / "capacity_curve.csv")
+    assert len(curve) == 12 and set(curve["convoy_size"]) == {1, 2}
+    (out / "capacity_curve.png").unlink()
+    assert analysis_main([str(out)]) == 0 and (out / "capacity_curve.png").is_file()
 
 
 def test_signalling_applies_to_vc_convoys():

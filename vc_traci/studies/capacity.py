@@ -139,6 +139,10 @@ def write_saturated_scenario(
     if platforms in ("train", "convoy"):
         need = platform_length_m(lengths, d0_m, platforms)
         shift_m = set_platform_lengths(out_dir, files, template[0], need, root)
+    if mode == "virtual_coupling" and fronts[-1] + shift_m < 0:
+        # The convoy waits at the origin longer than the track behind its leader: extend the
+        # first edge upstream (a siding before the first station; the line is unchanged).
+        shift_m += extend_origin(out_dir, files, template[0], root, 1.0 - fronts[-1] - shift_m)
     if mode == "virtual_coupling" and fronts[-1] + shift_m < 0:  # SUMO: from the lane's end
         raise ConfigError(
             "convoy_size",
@@ -242,6 +246,38 @@ def set_platform_lengths(
         shifts = lengthen_platforms(net, adds, edges, short, out_dir)
         _shift_depart_positions(out_dir / "saturated.rou.xml", shifts["edge_shift_m"], edges)
         return shifts["edge_shift_m"].get(edges[0], 0.0) if edges else 0.0
+    return 0.0
+
+
+def extend_origin(
+    out_dir: Path, files: dict, template: ET.Element, routes: ET.Element, extra_m: float
+) -> float:
+    """Lengthen the route's first edge at its start by ``extra_m`` [m] when the first
+    station is on it, keeping that platform as it is; returns the shift of the edge's
+    positions (0 when the first station is elsewhere)."""
+    from ..sumo.platforms import lengthen_platforms
+
+    edges = _route_edges(routes, template)
+    first = next((s.get("busStop") or s.get("trainStop") for s in template.findall("stop")), None)
+    adds = [out_dir / p.name for p in files["additional-files"]]
+    for path in adds:
+        tree = ET.parse(path)
+        stop = next((e for e in tree.getroot() if e.get("id") == first), None)
+        if stop is None:
+            continue
+        if not edges or not (stop.get("lane") or "").startswith(edges[0] + "_"):
+            return 0.0
+        start, end = float(stop.get("startPos", "0")), float(stop.get("endPos"))
+        shifts = lengthen_platforms(
+            out_dir / files["net-file"][0].name, adds, edges, {first: end + extra_m}, out_dir
+        )
+        shift = shifts["edge_shift_m"].get(edges[0], 0.0)
+        tree = ET.parse(path)  # as rewritten: give the platform back its own length
+        stop = next(e for e in tree.getroot() if e.get("id") == first)
+        stop.set("startPos", f"{start + shift:.3f}")
+        atomic.write_text(path, ET.tostring(tree.getroot(), encoding="unicode"))
+        _shift_depart_positions(out_dir / "saturated.rou.xml", shifts["edge_shift_m"], edges)
+        return shift
     return 0.0
 
 

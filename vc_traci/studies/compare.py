@@ -55,6 +55,7 @@ COMPARISON_COLUMNS = [
     "reliable",
     "collisions",
     "min_rbd_margin_m",
+    "note",
 ]
 
 
@@ -106,7 +107,13 @@ def measure(run_dir: Path, mode: str, min_passes: int, warmup_s: float | None = 
     )
     order = [st["station"] for st in summary["stations"]]
     positions = {st["station"]: st.get("position_m") for st in summary["stations"]}
-    warm = metrics.warmup_from_passes(passes, order) if warmup_s is None else warmup_s
+    if warmup_s is None:
+        # Batches of whole convoys (and of 6 independent trains: platforms shared by 2 or 3).
+        sizes = [len(c) for c in summary["convoys"].values()]
+        batch = max(sizes) if convoy_of and sizes and max(sizes) > 1 else 6
+        warm = metrics.warmup_from_passes(passes, order, batch)
+    else:
+        warm = warmup_s
     stations = metrics.station_summary(
         passes, convoy_of, order, warmup_s=warm, min_passes=min_passes
     )
@@ -208,6 +215,7 @@ def run_job(
         "reliable": cap["reliable"],
         "collisions": summary["collisions"],
         "min_rbd_margin_m": summary["min_rbd_margin_m"],
+        "note": "",
     }
     return {"row": row, "stations": stations}
 
@@ -234,23 +242,36 @@ def compare(
     from analysis import capacity_plots
 
     scenario = load_scenario(scenario_path)
-    sizes = list(sizes or [len(scenario.convoys[0])])
+    own = len(scenario.convoys[0])
+    sizes = list(dict.fromkeys(sizes or [own]))
     if any(s < 1 for s in sizes):
         raise ConfigError("--sizes", f"convoy sizes must be >= 1, got {sizes}")
+    # The tables are for the scenario's own convoy size when it is swept, else the first.
+    table_size = own if own in sizes else sizes[0]
+    sizes = [table_size] + sorted(s for s in sizes if s != table_size)
     out_dir = Path(out_dir)
     jobs = jobs_for(platforms, sizes, modes)
-    # Every scenario is generated (and so validated) before the first run starts.
+    # Every scenario is generated (and so validated) before the first run starts. A convoy
+    # size the line cannot take under a platform rule (no room for its platforms) is
+    # reported, not run; any other problem is the user's to fix.
+    infeasible: dict[Job, str] = {}
     for job in jobs:
-        folder = write_saturated_scenario(
-            replace(scenario, station_policy=job.policy),
-            out_dir / job.folder / "scenario",
-            job.mode,
-            2,
-            convoy_size=job.convoy_size,
-            duration_s=HORIZON_S,
-            platforms=job.platforms,
-        )
-        load_scenario(folder)
+        try:
+            folder = write_saturated_scenario(
+                replace(scenario, station_policy=job.policy),
+                out_dir / job.folder / "scenario",
+                job.mode,
+                2,
+                convoy_size=job.convoy_size,
+                duration_s=HORIZON_S,
+                platforms=job.platforms,
+            )
+            load_scenario(folder)
+        except ConfigError as err:
+            if job.convoy_size == sizes[0] or "more track upstream" not in str(err):
+                raise
+            infeasible[job] = str(err)
+    jobs = [j for j in jobs if j not in infeasible]
     bar = None
     if progress:
         from tqdm import tqdm
@@ -269,7 +290,17 @@ def compare(
             results[job] = res
     if bar is not None:
         bar.close()
-    rows = [results[j]["row"] for j in jobs]
+    rows = [results[j]["row"] for j in jobs] + [
+        {
+            "platforms": j.platforms,
+            "mode": j.mode,
+            "convoy_size": j.convoy_size,
+            "passes": 0,
+            "reliable": False,
+            "note": f"does not fit: {why.split(': ', 1)[-1]}",
+        }
+        for j, why in infeasible.items()
+    ]
     stations = [
         {"platforms": j.platforms, "mode": j.mode, "convoy_size": j.convoy_size, **st}
         for j in jobs

@@ -6,6 +6,7 @@ Spec (TOML)::
     duration_s = 1800.0
     mode = "virtual_coupling"                 # default of runs whose grid has no mode
     n_convoys = 30                            # saturation: convoys queued at the origin
+    # n_trains = 90                           # or: this many trains, in convoys of the size
     min_passes = 10                           # fewer at the bottleneck: flagged unreliable
     warmup_s = 1200.0                         # optional; default: detected (first pass at the
                                               # last station)
@@ -100,12 +101,19 @@ METRICS = [
     "sim_s",
 ]
 MAX_RESUBMITS = 3  # a run lost with its Dask worker is submitted again at most this often
-PARAMS = ["run_id", "mode", "duration_s", "n_convoys"]  # then the other grid keys, sorted
+PARAMS = [
+    "run_id",
+    "mode",
+    "duration_s",
+    "n_convoys",
+    "n_trains",
+]  # then the other grid keys, sorted
 SPEC_KEYS = {
     "scenario",
     "duration_s",
     "mode",
     "n_convoys",
+    "n_trains",
     "min_passes",
     "warmup_s",
     "theory",
@@ -132,6 +140,11 @@ def load_spec(path: str | Path) -> dict:
     n_convoys = checks.number(
         data.get("n_convoys", 30), "n_convoys", src, lo=1, hi=10_000, integer=True
     )
+    n_trains = None
+    if "n_trains" in data:
+        if "n_convoys" in data:
+            raise ConfigError("n_trains", "give n_convoys or n_trains, not both", src)
+        n_trains = checks.number(data["n_trains"], "n_trains", src, lo=1, hi=100_000, integer=True)
     min_passes = checks.number(
         data.get("min_passes", 10), "min_passes", src, lo=2, hi=100_000, integer=True
     )
@@ -170,6 +183,7 @@ def load_spec(path: str | Path) -> dict:
         "duration_s": duration,
         "mode": mode,
         "n_convoys": n_convoys,
+        "n_trains": None if n_trains is None else int(n_trains),
         "min_passes": int(min_passes),
         "warmup_s": warmup,
         "theory": theory,
@@ -185,7 +199,8 @@ def grid_points(spec: dict) -> list[dict]:
         p = {
             "mode": spec["mode"],
             "duration_s": spec["duration_s"],
-            "n_convoys": spec["n_convoys"],
+            "n_convoys": None if spec.get("n_trains") else spec["n_convoys"],
+            "n_trains": spec.get("n_trains"),
             "min_passes": spec.get("min_passes", 10),
             "warmup_s": spec.get("warmup_s"),
             "theory": spec.get("theory", True),
@@ -200,6 +215,14 @@ def run_id(point: dict) -> str:
     """Stable id of a parameter set (resume matches runs by it)."""
     body = json.dumps({k: v for k, v in point.items() if k != "run_id"}, sort_keys=True)
     return hashlib.sha1(body.encode()).hexdigest()[:12]
+
+
+def _convoys_of(base, point: dict) -> int:
+    """Convoys of a point: ``n_convoys``, or enough convoys for ``n_trains`` trains."""
+    if point.get("n_trains"):
+        size = int(point.get("convoy_size", len(base.convoys[0])))
+        return -(-int(point["n_trains"]) // size)
+    return int(point.get("n_convoys", 30))
 
 
 def point_scenario(base, point: dict, folder: Path) -> Path:
@@ -220,7 +243,7 @@ def point_scenario(base, point: dict, folder: Path) -> Path:
         base,
         folder,
         point["mode"],
-        int(point.get("n_convoys", 30)),
+        _convoys_of(base, point),
         convoy_size=int(point["convoy_size"]) if "convoy_size" in point else None,
         duration_s=float(point["duration_s"]),
         controller_overrides=controller,

@@ -451,17 +451,7 @@ def _simulate_station(
     dwell = st.dwell_s if dwell_s is None else dwell_s
     line_x = st.end + PASS_BEYOND_M
     sig = np.array(line.signals)
-    # Section: entry two signals before the platform's home signal (fixed block) or 1.5 km
-    # before the platform (moving block); the origin station: insertion at departPos.
-    home = int(np.searchsorted(sig, st.start, side="right")) - 1  # last signal before start
-    origin = st.start <= line.depart_pos <= st.end + POSITION_EPS
-    if origin:
-        entry = line.depart_pos
-    elif moving:
-        entry = max(st.start - 1500.0, 0.0)
-    else:
-        entry = sig[max(home - 2, 0)] - STOPLINE_GAP_M if home >= 0 else 0.0
-    first_sig = sig[int(np.searchsorted(sig, entry, side="left"))] if len(sig) else math.inf
+    home, origin, entry, first_sig = _section(line, st, moving)
 
     def room(last: _Train) -> bool:
         rear = last.x - length
@@ -577,6 +567,26 @@ def _simulate_station(
     return [tr.passed for tr in trains], trains
 
 
+def _section(line: Line, st: Station, moving: bool) -> tuple[int, bool, float, float]:
+    """The local section of a station's cycle: ``(home, origin, entry, first_sig)``.
+
+    ``home`` indexes the last signal before the platform, ``origin`` says the trains are
+    inserted at this station. The entry is two signals before the home signal (fixed block) or
+    1.5 km before the platform (moving block); at the origin, the insertion point (departPos).
+    ``first_sig`` is the first signal at or after the entry [m]."""
+    sig = np.array(line.signals)
+    home = int(np.searchsorted(sig, st.start, side="right")) - 1  # last signal before start
+    origin = st.start <= line.depart_pos <= st.end + POSITION_EPS
+    if origin:
+        entry = line.depart_pos
+    elif moving:
+        entry = max(st.start - 1500.0, 0.0)
+    else:
+        entry = sig[max(home - 2, 0)] - STOPLINE_GAP_M if home >= 0 else 0.0
+    first_sig = sig[int(np.searchsorted(sig, entry, side="left"))] if len(sig) else math.inf
+    return home, origin, entry, first_sig
+
+
 def _steady_interval(times: list[float], group: int = 1) -> float:
     """Mean pass interval over the last ``2 group`` intervals (whole platform groups)."""
     t = sorted(x for x in times if x is not None)
@@ -648,15 +658,7 @@ def _simulate_vc(
     length, d0 = ph.length_m, cparams.d0_m
     line_x = st.end + PASS_BEYOND_M
     sig = np.array(line.signals)
-    home = int(np.searchsorted(sig, st.start, side="right")) - 1
-    origin = st.start <= line.depart_pos <= st.end + POSITION_EPS
-    if origin:
-        entry = line.depart_pos
-    elif moving:
-        entry = max(st.start - 1500.0, 0.0)
-    else:
-        entry = sig[max(home - 2, 0)] - STOPLINE_GAP_M if home >= 0 else 0.0
-    first_sig = sig[int(np.searchsorted(sig, entry, side="left"))]
+    home, origin, entry, first_sig = _section(line, st, moving)
     m = size - 1
     nf = n_convoys * m
     fparams = train.TrainArrays.stack([tp] * nf)
