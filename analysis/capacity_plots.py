@@ -112,10 +112,18 @@ def plot_capacity_curve(curve: pd.DataFrame, path: Path, title: str = "") -> Pat
             marker="o" if mode == "virtual_coupling" else None,
             label=f"{mode}, {rule} platforms",
         )
+        # Theory dashed with crosses: it often lies on the simulated line.
         ax.plot(
-            g["convoy_size"], g["theory_trains_per_h"], "--", color=colour, alpha=0.6, linewidth=1
+            g["convoy_size"],
+            g["theory_trains_per_h"],
+            "--",
+            color=colour,
+            alpha=0.7,
+            linewidth=1,
+            marker="x",
+            markersize=7,
         )
-    ax.plot([], [], "--", color="k", alpha=0.6, linewidth=1, label="theory (dashed)")
+    ax.plot([], [], "--", color="k", alpha=0.7, linewidth=1, marker="x", label="theory")
     ax.set(
         xlabel="convoy size [trains]",
         ylabel="bottleneck throughput [trains/h]",
