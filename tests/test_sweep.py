@@ -164,8 +164,11 @@ def test_signalling_applies_to_vc_convoys():
         ("convoy_size = [2, 0]", r"grid\.convoy_size\[1\]: must be >= 1"),
         ("mode = ['virtual_coupling', 'flying']", r"grid\.mode\[1\]: must be one of"),
         ("platforms = ['train', 'huge']", r"grid\.platforms\[1\]: must be one of"),
-        # 6 trains 10 m apart do not fit behind the leader's departPos 440 m: cannot generate.
-        ("convoy_size = [2, 6]", r"grid\.convoy_size: at grid point convoy_size=6: 6 trains"),
+        # 6 trains standing 10 m apart (650 m) do not fit the 340 m platforms as they are.
+        (
+            "convoy_size = [2, 6]",
+            r"at grid point convoy_size=6: .*is 650 m long.*platform 'S01'.*340 m",
+        ),
         # A generated scenario that does not load: d0_m > 0 passes the grid, vc.toml wants >= 1e-3.
         ("d0_m = [10.0, 0.0005]", r"grid: at grid point d0_m=0\.0005: its scenario does not load"),
     ],

@@ -268,8 +268,15 @@ def compare(
             )
             load_scenario(folder)
         except ConfigError as err:
-            if job.convoy_size == sizes[0] or "more track upstream" not in str(err):
+            if "more track upstream" not in str(err):
                 raise
+            if job.convoy_size == sizes[0]:
+                raise ConfigError(
+                    "--sizes",
+                    f"convoys of {job.convoy_size} on {job.platforms}-long platforms do not fit "
+                    f"this line: {err.field}: {err.problem}",
+                    str(scenario.config_file),
+                ) from None
             infeasible[job] = str(err)
     jobs = [j for j in jobs if j not in infeasible]
     bar = None
