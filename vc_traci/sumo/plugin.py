@@ -36,7 +36,7 @@ from ..control.follower_step import FollowerStep
 from ..control.speed_limits import SpeedProfile
 from ..control.stopping import StationStops
 from ..errors import ConfigError
-from .routes import RouteGeometry, padded
+from .routes import RouteGeometry, padded, shifted
 
 _log = logging.getLogger(__name__)
 INVALID = -1073741824.0  # SUMO's INVALID_DOUBLE_VALUE (libsumo.INVALID_DOUBLE_VALUE)
@@ -60,6 +60,12 @@ CONVOY_COLOURS = (
     (23, 190, 207, 255),
 )
 ENTRY_TOLERANCE_M = 1e-6  # rounding of departPos sums (fronts d0 apart)
+STOP_LINE_M = 1.0  # SUMO stops a train this far before a red signal
+LEADER_LOOKAHEAD_M = 500.0  # how far ahead a follower looks for trains that are not its own
+RELEASE_MARGIN_M = 30.0  # a diverging follower is released this much before it must brake
+SPEED_MODE_SUMO = 31  # SUMO's default: safe speed, limits, right of way, signals
+# Rail signal states that let a train pass (SUMO: G/g green, O/o off).
+_PROCEED_CODES = np.frombuffer(b"GgOo", dtype=np.uint8)
 # SUMO options that would let SUMO teleport a waiting train (a positive value enables them).
 TELEPORT_OPTIONS = (
     "time-to-teleport",
@@ -126,6 +132,7 @@ class VirtualCouplingListener(StepListener):
             self._c.VAR_ACCELERATION,
             self._c.VAR_ROAD_ID,
             self._c.VAR_LANEPOSITION,
+            self._c.VAR_ROUTE_ID,
         ]
         if control:
             _check_no_teleports(api, str(scenario.sumocfg))
@@ -142,6 +149,7 @@ class VirtualCouplingListener(StepListener):
         self.ids: list[str] = []
         self.base_m: dict[str, float] = {}  # depart lane position
         self.max_speed: dict[str, float] = {}  # vType maxSpeed [m/s]
+        self.min_gap: dict[str, float] = {}  # vType minGap [m] (SUMO's leader gap excludes it)
         self.train_of: dict[str, train.TrainParams] = {}  # by vehicle, from its vType (kept)
         self.route_info: dict[str, dict] = {}
         # Followers under control, in link order.
@@ -149,6 +157,15 @@ class VirtualCouplingListener(StepListener):
         self.handed_over: set[str] = set()
         # Sequential station policy: each follower's own stops (stop point [m], dwell [s]).
         self.stop_plan: dict[str, list[tuple[float, float]]] = {}
+        self.stop_ids: dict[str, list[tuple[str, float]]] = {}  # (station, dwell) still ahead
+        self.route_id_of: dict[str, str] = {}
+        # Couplings and decouplings: (time [s], event, follower, predecessor, edge, position [m]).
+        self.coupling_events: list[tuple] = []
+        self._signal_states: dict[str, str] = {}
+        self._subscribed_signals: set[str] = set()
+        self._offsets_dirty = True
+        self.p_offset = np.zeros(0)  # predecessor position in its follower's route frame - own
+        self.release_at = np.zeros(0)  # follower coordinate of the signal before a divergence
         self.stops: StationStops | None = None
         self._stop_state: dict[str, tuple[int, float]] = {}
         episodes = [DelayEpisode(0, d.start_s, d.tau_s, d.end_s) for d in scenario.delays]
@@ -173,6 +190,7 @@ class VirtualCouplingListener(StepListener):
         api.vehicle.subscribe(vid, self._vars)
         self.ids.append(vid)
         self.route_info[vid] = self.geometry.route(tuple(api.vehicle.getRoute(vid)))
+        self.route_id_of[vid] = api.vehicle.getRouteID(vid)
         # Route coordinate at departure (the odometer starts at 0 there): the start of the
         # departure edge along the route (departEdge may be a later one) + the lane position.
         index = api.vehicle.getRouteIndex(vid)
@@ -180,6 +198,7 @@ class VirtualCouplingListener(StepListener):
         edge_start = starts[index] if 0 <= index < len(starts) else 0.0
         self.base_m[vid] = edge_start + api.vehicle.getLanePosition(vid)
         self.max_speed[vid] = api.vehicle.getMaxSpeed(vid)
+        self.min_gap[vid] = api.vehicle.getMinGap(vid)
         if vid in self._colour_of:
             api.vehicle.setColor(vid, self._colour_of[vid])
         vtype = api.vehicle.getTypeID(vid)
@@ -199,11 +218,14 @@ class VirtualCouplingListener(StepListener):
             # setSpeed (it brakes a train flagged at a stop), so the controller owns dwelling.
             api.vehicle.setSpeedMode(vid, SPEED_MODE_COMMANDED)
             points = {sid: end for sid, _, end in self.route_info[vid]["stations"]}
-            self.stop_plan[vid] = [
-                (points[st.stoppingPlaceID], st.duration)
+            self.stop_ids[vid] = [
+                (st.stoppingPlaceID, st.duration)
                 for st in api.vehicle.getStops(vid)
                 if st.stoppingPlaceID in points and points[st.stoppingPlaceID] > self.base_m[vid]
             ]
+            self.stop_plan[vid] = [(points[sid], d) for sid, d in self.stop_ids[vid]]
+            # Trains that are not its predecessor, ahead on its path (movement authority).
+            api.vehicle.subscribeLeader(vid, LEADER_LOOKAHEAD_M)
             while api.vehicle.getStops(vid):
                 api.vehicle.replaceStop(vid, 0, "")
             self.handed_over.add(vid)
@@ -238,6 +260,15 @@ class VirtualCouplingListener(StepListener):
         self.speed_profile = SpeedProfile(
             *padded([self.route_info[f]["limits"] for f in self.followers], (np.inf, 0.0))
         )
+        self._rebuild_signals()
+        index = {f: j for j, f in enumerate(self.followers)}
+        self._pred_follower = np.array(
+            [index.get(self.predecessor_of[f], -1) for f in self.followers], dtype=int
+        )
+        self._offsets_dirty = True
+        self.p_offset = np.zeros(len(self.followers))
+        self._offset_any = False
+        self.release_at = np.full(len(self.followers), np.inf)
         # A predecessor that has left the network keeps running, as far as its follower knows,
         # at the speed it left with (at least standing beyond the end of the follower's route):
         # the follower runs out behind it without braking for a phantom stop.
@@ -265,6 +296,183 @@ class VirtualCouplingListener(StepListener):
         if self.control and self.scenario.station_policy == "sequential":
             self._rebuild_stops()
         self.membership_version += 1
+
+    def _rebuild_signals(self) -> None:
+        """Rail signals along every follower's route as padded arrays (stop line coordinate,
+        index into the distinct (signal, link) pairs, merge flag); new signals are subscribed
+        to their state."""
+        rows = [self.route_info[f]["signals"] for f in self.followers]
+        coord, tls, link = padded(rows, (np.inf, "", 0.0))
+        pairs = sorted({(t, int(k)) for r in rows for _, t, k in r})
+        index = {pair: u for u, pair in enumerate(pairs)}
+        self.sig_coord = coord
+        self.sig_pair = np.array(
+            [
+                [index.get((t, int(k)), len(pairs)) for t, k in zip(tr, kr, strict=True)]
+                for tr, kr in zip(tls, link, strict=True)
+            ],
+            dtype=int,
+        ).reshape(coord.shape)
+        merges = self.geometry.merge_signals
+        self.sig_merge = np.array(
+            [
+                [(t, int(k)) in merges for t, k in zip(tr, kr, strict=True)]
+                for tr, kr in zip(tls, link, strict=True)
+            ],
+            dtype=bool,
+        ).reshape(coord.shape)
+        self._sig_pairs = pairs
+        var = self._c.TL_RED_YELLOW_GREEN_STATE
+        for t in {t for t, _ in pairs} - self._subscribed_signals:
+            self.api.trafficlight.subscribe(t, [var])
+            self._subscribed_signals.add(t)
+        self._sig_tls = sorted({t for t, _ in pairs})
+        self._sig_offsets = None  # state string offsets, from the first read
+
+    def _signal_red(self) -> np.ndarray:
+        """Per distinct (signal, link) pair: does it stop a train now? (plus a False pad)."""
+        if not self._sig_pairs:
+            return np.zeros(1, dtype=bool)
+        res = self.api.trafficlight.getAllSubscriptionResults()
+        var = self._c.TL_RED_YELLOW_GREEN_STATE
+        states = [res[t][var] for t in self._sig_tls]
+        if self._sig_offsets is None:
+            start = np.cumsum([0] + [len(x) for x in states[:-1]])
+            at = dict(zip(self._sig_tls, start.tolist(), strict=True))
+            self._sig_offsets = np.array([at[t] + k for t, k in self._sig_pairs], dtype=int)
+        codes = np.frombuffer("".join(states).encode(), dtype=np.uint8)
+        proceed = np.isin(codes[self._sig_offsets], _PROCEED_CODES)
+        return np.append(~proceed, False)
+
+    def movement_authority(self, f_pos, f_v, p_pos) -> np.ndarray:
+        """Distance [m] each follower may still run: to the first red signal ahead that its
+        convoy's leader has not passed (a red signal behind the leader only protects the route
+        the convoy holds, except at a merge where another train competes for the junction), and
+        to the rear of the nearest train ahead that is not its predecessor, less d0."""
+        ahead = self.sig_coord > f_pos[:, None]
+        if ahead.any():
+            red = self._signal_red()[self.sig_pair] & ahead
+            head = self._convoy_head(p_pos)
+            passed = self.sig_coord < np.where(np.isfinite(head), head, -np.inf)[:, None]
+            contested = red & passed & self.sig_merge
+            if contested.any():
+                passed = passed & ~self._rivals(contested)
+            binding = red & ~passed
+            to_signal = np.where(binding, self.sig_coord - STOP_LINE_M, np.inf).min(axis=1)
+            authority = to_signal - f_pos
+        else:
+            authority = np.full(len(self.followers), np.inf)
+        leader = self._c.VAR_LEADER
+        d0 = self.scenario.controller.d0_m
+        for j, f in enumerate(self.followers):
+            lead = self.results[self.f_rows[j]].get(leader)
+            if lead and lead[0] and lead[0] != self.predecessor_of.get(f):
+                authority[j] = min(authority[j], lead[1] + self.min_gap[f] - d0)
+        return authority
+
+    def _update_paths(self) -> None:
+        """Where each predecessor is in its follower's route frame (0 for the same route), and
+        where their paths diverge ahead: the follower is released before the signal that
+        protects the divergence. A predecessor that is not ahead on its follower's path any
+        more releases it at once."""
+        c, api = self._c, self.api
+        off = np.zeros(len(self.followers))
+        release_at = np.full(len(self.followers), np.inf)
+        pending, off_path = False, []
+        for j, f in enumerate(self.followers):
+            p = self.predecessor_of[f]
+            fi, pi = self.route_info[f], self.route_info.get(p)
+            if self.p_rows[j] < 0 or fi is pi:
+                continue
+            road = self.results[self.p_rows[j]][c.VAR_ROAD_ID]
+            if road.startswith(":"):
+                off[j], pending = np.nan, True  # no packet this step; again on the next edge
+                continue
+            fe, pe = fi["edges"], pi["edges"]
+            qp = api.vehicle.getRouteIndex(p)
+            k = next(
+                (k for k in range(api.vehicle.getRouteIndex(f), len(fe)) if fe[k] == road), None
+            )
+            if k is None:
+                off_path.append(f)
+                continue
+            off[j] = fi["index_start"][k] - pi["index_start"][qp]
+            m, q = k, qp
+            while m < len(fe) and q < len(pe) and fe[m] == pe[q]:
+                m, q = m + 1, q + 1
+            if m < len(fe) and q < len(pe):  # both go on, on different edges
+                before = [x for x, _, _ in fi["signals"] if x <= fi["index_start"][m] + 1e-6]
+                release_at[j] = before[-1] if before else fi["index_start"][m]
+        self.p_offset, self.release_at = off, release_at
+        self._offset_any = bool(np.any(off != 0.0))
+        self._offsets_dirty = pending
+        for f in off_path:
+            self._release(f, "predecessor off its path")
+
+    def _release_diverging(self) -> None:
+        """Release every follower that could no longer stop at SB before the signal that
+        protects its divergence from its predecessor's path (plus a margin): from there SUMO
+        drives it, and that signal keeps it apart from its former predecessor."""
+        f_pos, f_v = self.position[self.f_rows], self.speed[self.f_rows]
+        b = self.follower_params.service_brake
+        reach = f_pos + f_v**2 / (2.0 * b) + 2.0 * f_v * self.dt_s + RELEASE_MARGIN_M
+        for j in np.flatnonzero(reach >= self.release_at).tolist():
+            self._release(self.followers[j], "paths diverge ahead")
+
+    def _release(self, f: str, reason: str) -> None:
+        """Hand a follower back to SUMO (decoupling): SUMO's speed mode, its remaining stops
+        that it can still brake for, no predecessor; logged in ``coupling_events``."""
+        api, i = self.api, self.row_of[f]
+        pos, v = float(self.position[i]), float(self.speed[i])
+        api.vehicle.setSpeed(f, -1.0)
+        api.vehicle.setSpeedMode(f, SPEED_MODE_SUMO)
+        reach = pos + v * v / (2.0 * self.train_of[f].service_brake) + STOP_LINE_M
+        points = {sid: end for sid, _, end in self.route_info[f]["stations"]}
+        for sid, duration in self.stop_ids.get(f, []):
+            if points.get(sid, -np.inf) > reach:
+                try:
+                    api.vehicle.setBusStop(f, sid, duration=duration)
+                except api.TraCIException as err:
+                    _log.warning("released %s: stop %s not restored: %s", f, sid, err)
+        edge = self.results[i][self._c.VAR_ROAD_ID]
+        pred = self.predecessor_of.pop(f, None)
+        self.coupling_events.append((self.time_s, "decoupling", f, pred, edge, pos, reason))
+        self.handed_over.discard(f)
+        self._rebuild_arrays()
+
+    def _convoy_head(self, p_pos: np.ndarray) -> np.ndarray:
+        """Front of each follower's convoy leader [m, in the follower's route frame]: its
+        predecessor's position, or, where the predecessor is a follower too, that follower's
+        head carried over by the frame offset (a fixed point, at most one pass per train)."""
+        head = p_pos.copy()
+        chained = self._pred_follower >= 0
+        if chained.any():
+            idx = np.where(chained, self._pred_follower, 0)
+            for _ in range(len(self.followers)):
+                new = np.where(chained, head[idx] + self.p_offset, p_pos)
+                if np.array_equal(new, head, equal_nan=True):
+                    break
+                head = new
+        return head
+
+    def _rivals(self, contested: np.ndarray) -> np.ndarray:
+        """For red merge signals a follower would pass behind its predecessor: True where a
+        train outside the convoy competes for the junction (SUMO's rival vehicles)."""
+        out = np.zeros_like(contested)
+        tl = self.api.trafficlight
+        for j, k in zip(*np.nonzero(contested), strict=True):
+            t, link = self._sig_pairs[self.sig_pair[j, k]]
+            convoy = self._convoy_of_follower(self.followers[j])
+            rivals = set(tl.getRivalVehicles(t, link)) | set(tl.getPriorityVehicles(t, link))
+            out[j, k] = bool(rivals - convoy)
+        return out
+
+    def _convoy_of_follower(self, f: str) -> set[str]:
+        members, v = {f}, f
+        while v in self.predecessor_of:
+            v = self.predecessor_of[v]
+            members.add(v)
+        return members
 
     def _check_entry(self, vid: str) -> None:
         """A follower must enter the network behind its predecessor with the RBD (5) holding:
@@ -357,6 +565,39 @@ class VirtualCouplingListener(StepListener):
         if invalid.any():
             speed[invalid] = distance[invalid] = accel[invalid] = np.nan
         self.speed, self.position, self.accel = speed, self.base + distance, accel
+        rid = c.VAR_ROUTE_ID
+        changed = [v for v, r in zip(self.ids, rows, strict=True) if r[rid] != self.route_id_of[v]]
+        if changed:
+            self._on_rerouted(changed)
+
+    def _on_rerouted(self, vids: list[str]) -> None:
+        """New routes (rerouters, changeTarget, setRoute from the user's loop): the vehicle's
+        route data follow the new route, in coordinates continuous where it is now (speed
+        limits, stations, signals and the path to its predecessor all follow)."""
+        c, api, done = self._c, self.api, False
+        for v in vids:
+            i = self.row_of[v]
+            r = self.results[i]
+            if r[c.VAR_ROAD_ID].startswith(":") or not np.isfinite(self.position[i]):
+                continue  # inside a junction: take the new route when on an edge again
+            new = self.geometry.route(tuple(api.vehicle.getRoute(v)))
+            index = api.vehicle.getRouteIndex(v)
+            delta = float(self.position[i] - (new["index_start"][index] + r[c.VAR_LANEPOSITION]))
+            self.route_info[v] = shifted(new, delta)
+            self.route_id_of[v] = r[c.VAR_ROUTE_ID]
+            if v in self.stop_ids:  # its remaining stops, on the new route
+                points = {sid: end for sid, _, end in self.route_info[v]["stations"]}
+                ahead = [
+                    (sid, d)
+                    for sid, d in self.stop_ids[v]
+                    if points.get(sid, -1) > self.position[i]
+                ]
+                self.stop_ids[v] = ahead
+                self.stop_plan[v] = [(points[sid], d) for sid, d in ahead]
+                self._stop_state.pop(v, None)
+            done = True
+        if done:
+            self._rebuild_arrays()
 
     def predecessor_state(self):
         """(position, speed, accel) each follower's predecessor sends. One that has left the
@@ -365,11 +606,12 @@ class VirtualCouplingListener(StepListener):
         real = self.p_rows >= 0
         if self._all_real:
             r = self.p_rows
-            return self.position[r], self.speed[r], self.accel[r], real
+            pos = self.position[r] + self.p_offset if self._offset_any else self.position[r]
+            return pos, self.speed[r], self.accel[r], real
         rows = np.where(real, self.p_rows, 0)
         nan = np.full(len(rows), np.nan)
         if len(self.ids):
-            pos = np.where(real, self.position[rows], nan)
+            pos = np.where(real, self.position[rows] + self.p_offset, nan)
             v = np.where(real, self.speed[rows], nan)
             a = np.where(real, self.accel[rows], nan)
         else:
@@ -388,6 +630,13 @@ class VirtualCouplingListener(StepListener):
         if not (self.control and self.followers):
             self.last_output = None
             return True
+        if self._offsets_dirty:
+            self._update_paths()
+        if np.isfinite(self.release_at).any():
+            self._release_diverging()
+        if not self.followers:
+            self.last_output = None
+            return True
         p_pos, p_v, p_a, _ = self.predecessor_state()
         f_pos, f_v = self.position[self.f_rows], self.speed[self.f_rows]
         # Speed limits: the track's, with the braking curve to every lower limit ahead (at
@@ -396,6 +645,12 @@ class VirtualCouplingListener(StepListener):
             f_pos, SPEED_CURVE_FRACTION * self.follower_params.service_brake, f_v * self.dt_s
         )
         limit = np.minimum(track, self.follower_max_speed)
+        # Movement authority: brake at SB to stop before its end (a speed limit of 0 there).
+        authority = self.movement_authority(f_pos, f_v, p_pos)
+        if np.isfinite(authority).any():
+            b = SPEED_CURVE_FRACTION * self.follower_params.service_brake
+            room = np.maximum(authority - f_v * self.dt_s, 0.0)
+            limit = np.minimum(limit, np.sqrt(2.0 * b * room))
         res = self.follower_step.step(
             self.time_s,
             f_pos,
@@ -445,7 +700,8 @@ class VirtualCouplingListener(StepListener):
             real &= state_ok[rows] & state_ok[self.f_rows]
         real = np.flatnonzero(real)
         f, p = self.f_rows[real], self.p_rows[real]
-        gap = spacing.gap(self.position[p], self.position[f], self.pred_length_m[real])
+        p_pos = self.position[p] + self.p_offset[real]
+        gap = spacing.gap(p_pos, self.position[f], self.pred_length_m[real])
         safe = spacing.safe_gap(
             self.speed[f],
             self.speed[p],

@@ -15,6 +15,18 @@ class RouteGeometry:
     def __init__(self, api):
         self.api = api
         self._cache: dict[tuple[str, ...], dict] = {}
+        # Rail signals: (incoming lane, outgoing lane) -> (signal id, link index), and the
+        # signals whose outgoing lane is entered from more than one lane (merges).
+        self.signal_of: dict[tuple[str, str], tuple[str, int]] = {}
+        into: dict[str, set[str]] = {}
+        for tls in api.trafficlight.getIDList():
+            for index, links in enumerate(api.trafficlight.getControlledLinks(tls)):
+                for link in links:
+                    self.signal_of.setdefault((link[0], link[1]), (tls, index))
+                    into.setdefault(link[1], set()).add(link[0])
+        self.merge_signals = {
+            sig for (i, o), sig in self.signal_of.items() if len(into.get(o, ())) > 1
+        }
         self.stops = []  # (stop id, edge, start pos, end pos)
         for sid in api.busstop.getIDList():
             lane = api.busstop.getLaneID(sid)
@@ -68,6 +80,7 @@ class RouteGeometry:
                 limits.append((start, limit))
 
         index_starts: list[float] = []  # start of the i-th edge of the route
+        signals: list[tuple[float, str, int]] = []  # (stop line [m], signal id, link index)
         for i, edge in enumerate(edges):
             starts.setdefault(edge, s)
             index_starts.append(s)
@@ -75,6 +88,9 @@ class RouteGeometry:
             limit_from(s, self.api.lane.getMaxSpeed(lane))
             s += self.api.lane.getLength(lane)
             if i + 1 < len(edges):
+                sig = self.signal_of.get((lane, f"{edges[i + 1]}_0"))
+                if sig is not None:
+                    signals.append((s, *sig))
                 for length, limit in self._via_lanes(lane, edges[i + 1]):
                     limit_from(s, limit)
                     s += length
@@ -88,9 +104,27 @@ class RouteGeometry:
             "end": s,
             "stations": stations,
             "limits": limits,
+            "signals": signals,
+            "edges": edges,
         }
         self._cache[edges] = info
         return info
+
+
+def shifted(info: dict, delta_m: float) -> dict:
+    """A route's coordinates moved by ``delta_m`` [m]: a vehicle given a new route mid-run keeps
+    its coordinate where it is, so its history, packets in flight and gaps stay continuous."""
+    if delta_m == 0.0:
+        return info
+    return {
+        "edge_start": {e: x + delta_m for e, x in info["edge_start"].items()},
+        "index_start": [x + delta_m for x in info["index_start"]],
+        "end": info["end"] + delta_m,
+        "stations": [(sid, a + delta_m, b + delta_m) for sid, a, b in info["stations"]],
+        "limits": [(x + delta_m, v) for x, v in info["limits"]],
+        "signals": [(x + delta_m, tls, k) for x, tls, k in info["signals"]],
+        "edges": info["edges"],
+    }
 
 
 def padded(rows: list[list[tuple]], fills: tuple) -> tuple[np.ndarray, ...]:

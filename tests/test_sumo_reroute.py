@@ -1,0 +1,148 @@
+"""Routes changed during the run, from the user's own TraCI loop (issue 11): the follower's
+speed limits and path follow its current route, and a follower whose predecessor's path
+diverges from its own is released to SUMO before the signal that protects the split."""
+
+import json
+import subprocess
+import sys
+import textwrap
+
+import pytest
+
+VTYPE = """<vType id="metro" vClass="subway" length="100" minGap="10" maxSpeed="22.22"
+ decel="1.5" emergencyDecel="1.8" sigma="0" carFollowModel="Rail" trainType="custom"
+ mass="383000" massFactor="1" maxTraction="766.0" maxPower="17100" resCoef_constant="4.50408"
+ resCoef_linear="0.29726928" resCoef_quadratic="0.006128"/>"""
+
+
+def _split(tmp_path):
+    """A 2 km trunk (signals at 1 km and at the split, 2 km) that splits into branch C
+    (22.22 m/s) and branch D (11.11 m/s), each 1.5 km; a convoy of two on trunk -> C."""
+    import sumolib
+
+    from vc_traci.sumo.connection import ensure_sumo_home
+
+    ensure_sumo_home()
+    d = tmp_path / "split"
+    d.mkdir()
+    (d / "n.nod.xml").write_text(
+        '<nodes><node id="a" x="0" y="0"/><node id="b" x="1000" y="0" type="rail_signal"/>'
+        '<node id="s" x="2000" y="0" type="rail_signal"/>'
+        '<node id="c" x="3500" y="150"/><node id="d" x="3500" y="-150"/></nodes>'
+    )
+    edges = [
+        ("t0", "a", "b", 22.22),
+        ("t1", "b", "s", 22.22),
+        ("C", "s", "c", 22.22),
+        ("D", "s", "d", 11.11),
+    ]
+    (d / "n.edg.xml").write_text(
+        "<edges>"
+        + "".join(
+            f'<edge id="{e}" from="{a}" to="{b}" numLanes="1" speed="{v}" allow="subway"/>'
+            for e, a, b, v in edges
+        )
+        + "</edges>"
+    )
+    subprocess.run(
+        [
+            sumolib.checkBinary("netconvert"),
+            "-n",
+            "n.nod.xml",
+            "-e",
+            "n.edg.xml",
+            "-o",
+            "n.net.xml",
+            "--no-turnarounds",
+            "true",
+        ],
+        cwd=d,
+        check=True,
+        capture_output=True,
+    )
+    (d / "s.rou.xml").write_text(
+        f'<routes>{VTYPE}<route id="r" edges="t0 t1 C"/>'
+        '<vehicle id="k.0" type="metro" route="r" depart="0" departPos="300" departSpeed="0"'
+        ' arrivalPos="max"/>'
+        '<vehicle id="k.1" type="metro" route="r" depart="0" departPos="190" departSpeed="0"'
+        ' arrivalPos="max" insertionChecks="none"/></routes>'
+    )
+    (d / "s.sumocfg").write_text(
+        '<configuration><input><net-file value="n.net.xml"/><route-files value="s.rou.xml"/>'
+        '</input><time><begin value="0"/><end value="400"/><step-length value="0.1"/></time>'
+        "<processing>"
+        '<collision.action value="warn"/><collision.mingap-factor value="0"/>'
+        '<time-to-teleport value="-1"/></processing></configuration>'
+    )
+    (d / "vc.toml").write_text(
+        'sumocfg = "s.sumocfg"\nstep_length_s = 0.1\n[controller]\nformulation = "discrete"\n'
+        '[convoys]\nexplicit = [["k.0", "k.1"]]\n'
+    )
+    return d
+
+
+LOOP = textwrap.dedent(
+    """
+    import json, sys
+    import libsumo as traci
+    from vc_traci.config import load_scenario
+    from vc_traci.sumo.connection import ensure_sumo_home, sumo_binary
+    from vc_traci.sumo.plugin import VirtualCouplingListener
+    ensure_sumo_home()
+    folder, reroute = sys.argv[1], json.loads(sys.argv[2])
+    traci.start([sumo_binary(), "-c", folder + "/s.sumocfg", "--no-step-log", "true",
+                 "--collision-output", folder + "/coll.xml"])
+    vc = VirtualCouplingListener(traci, load_scenario(folder))
+    traci.addStepListener(vc)
+    over, min_margin, collisions, released_at = 0.0, 1e9, 0, None
+    while traci.simulation.getMinExpectedNumber() > 0 and traci.simulation.getTime() < 400:
+        t = traci.simulation.getTime()
+        if abs(t - 20.0) < 1e-6:
+            for vid, edge in reroute.items():
+                traci.vehicle.changeTarget(vid, edge)
+        traci.simulationStep()
+        collisions += traci.simulation.getCollidingVehiclesNumber()
+        if vc.followers:
+            over = max(over, float(max(vc.overspeed_mps().max(), 0.0)))
+            m = vc.rbd_margins()
+            if m.size:
+                min_margin = min(min_margin, float(m.min()))
+        if released_at is None and vc.coupling_events:
+            released_at = traci.vehicle.getLanePosition("k.1"), traci.vehicle.getRoadID("k.1")
+    events = [list(e) for e in vc.coupling_events]
+    traci.close()
+    print(json.dumps({"overspeed": over, "min_margin": min_margin, "collisions": collisions,
+                      "events": events, "released_at": released_at}))
+    """
+)
+
+
+def _run(folder, reroute: dict) -> dict:
+    proc = subprocess.run(
+        [sys.executable, "-c", LOOP, str(folder), json.dumps(reroute)],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    return json.loads(proc.stdout.strip().splitlines()[-1])
+
+
+def test_whole_convoy_rerouted_keeps_coupled_and_follows_the_new_limits(tmp_path):
+    r = _run(_split(tmp_path), {"k.0": "D", "k.1": "D"})
+    assert r["events"] == []  # same path: still coupled
+    assert r["collisions"] == 0 and r["min_margin"] >= -1e-9
+    # Branch D is 11.11 m/s: the follower meets it (its old route C allowed 22.22 m/s).
+    assert r["overspeed"] <= 1e-9
+
+
+@pytest.mark.parametrize("who", ["k.0", "k.1"])
+def test_diverging_paths_release_the_follower_before_the_split_signal(tmp_path, who):
+    r = _run(_split(tmp_path), {who: "D"})
+    assert r["collisions"] == 0 and r["min_margin"] >= -1e-9
+    assert len(r["events"]) == 1
+    t, kind, follower, pred, edge, pos, reason = r["events"][0]
+    assert (kind, follower, pred, reason) == ("decoupling", "k.1", "k.0", "paths diverge ahead")
+    # Released on the trunk, before the split signal at the end of t1 (trunk coordinate
+    # 2000 m + internal lane): far enough to brake for it at SB.
+    assert edge in ("t0", "t1") and pos < 2000.0
