@@ -3,7 +3,9 @@
 Inputs are plain tables (pandas), so they work on any saved run folder and on hand-built events:
 
 - stops: ``station, train, arrival, departure`` [s]
-- passes: ``station, train, time`` [s] -- the front passing the platform's end (departure side)
+- passes: ``station, train, time`` [s] -- the front passing the platform's end (departure side),
+  optionally ``convoy``: the convoy of that pass (dynamic coupling: convoys change during a run;
+  :func:`convoy_labels`), which then replaces the ``convoy_of`` mapping
 
 Definitions (SI, seconds):
 
@@ -55,10 +57,11 @@ def headway_table(passes: pd.DataFrame, convoy_of: dict[str, str] | None = None)
     rows = []
     for station, g in passes.sort_values("time", kind="stable").groupby("station", sort=False):
         trains, times = g["train"].tolist(), g["time"].to_numpy()
+        labels = (
+            g["convoy"].tolist() if "convoy" in g.columns else [convoy_of.get(t, t) for t in trains]
+        )
         for i in range(1, len(g)):
-            same = convoy_of.get(trains[i], trains[i]) == convoy_of.get(
-                trains[i - 1], trains[i - 1]
-            )
+            same = labels[i] == labels[i - 1]
             rows.append(
                 (
                     station,
@@ -69,6 +72,35 @@ def headway_table(passes: pd.DataFrame, convoy_of: dict[str, str] | None = None)
                 )
             )
     return pd.DataFrame(rows, columns=HEADWAY_COLUMNS)
+
+
+def convoy_labels(passes: pd.DataFrame, events: pd.DataFrame) -> list[str]:
+    """The convoy of every pass of a run with dynamic coupling: its train's convoy leader at
+    that moment (replaying the couplings and decouplings of ``couplings.csv``), labelled
+    ``leader@time of the leader's latest pass at that station`` so that a leader passing
+    again (a loop) starts a new convoy."""
+    pred: dict[str, str] = {}
+    ev = events.sort_values("time", kind="stable").to_dict("records")
+    out, k = [], 0
+    last_head_pass: dict[tuple[str, str], float] = {}
+    for r in passes.sort_values("time", kind="stable").itertuples():
+        while k < len(ev) and ev[k]["time"] <= r.time:
+            e = ev[k]
+            if e["event"] == "coupling":
+                pred[e["follower"]] = e["predecessor"]
+            else:
+                pred.pop(e["follower"], None)
+            k += 1
+        head, seen = r.train, {r.train}
+        while head in pred and pred[head] not in seen:
+            head = pred[head]
+            seen.add(head)
+        if head == r.train:
+            last_head_pass[(r.station, head)] = r.time
+        out.append(f"{head}@{last_head_pass.get((r.station, head), r.time):.3f}")
+    order = passes.sort_values("time", kind="stable").index
+    labels = pd.Series(out, index=order)
+    return labels.reindex(passes.index).tolist()
 
 
 def rate_per_h(times) -> float:
@@ -142,7 +174,11 @@ def station_summary(
             if station in times_by_station.groups
             else passes.iloc[:0]
         )
-        convoys = [convoy_of.get(t, t) for t in p["train"]]
+        convoys = (
+            p["convoy"].tolist()
+            if "convoy" in p.columns
+            else [convoy_of.get(t, t) for t in p["train"]]
+        )
         r = windowed_rates(p["time"], convoys, warmup_s, end_s)
         h = hw_by_station.get_group(station) if station in hw_by_station.groups else headways[:0]
         t_of = dict(zip(p["train"], p["time"], strict=True))

@@ -91,6 +91,7 @@ def test_schema_choices_are_the_code_choices():
         ("controller", "class_k"): CLASS_K_KINDS,
         ("controller", "backend"): BACKENDS,
         ("controller", "infeasible_braking"): INFEASIBLE_BRAKING,
+        ("coupling", "mode"): ("static", "dynamic"),
     }
     for (table, name), code in choices.items():
         assert config_schema.key(table, name).choices == code

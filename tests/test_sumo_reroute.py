@@ -146,3 +146,37 @@ def test_diverging_paths_release_the_follower_before_the_split_signal(tmp_path, 
     # Released on the trunk, before the split signal at the end of t1 (trunk coordinate
     # 2000 m + internal lane): far enough to brake for it at SB.
     assert edge in ("t0", "t1") and pos < 2000.0
+
+
+def _dynamic(folder, routes=("t0 t1 C", "t0 t1 D"), min_common_m=300.0):
+    """The split network with two independent trains (no [convoys]) and dynamic coupling."""
+    (folder / "s.rou.xml").write_text(
+        f'<routes>{VTYPE}<route id="r0" edges="{routes[0]}"/><route id="r1" edges="{routes[1]}"/>'
+        '<vehicle id="k.0" type="metro" route="r0" depart="0" departPos="300" departSpeed="0"'
+        ' arrivalPos="max"/>'
+        '<vehicle id="k.1" type="metro" route="r1" depart="0" departPos="190" departSpeed="0"'
+        ' arrivalPos="max" insertionChecks="none"/></routes>'
+    )
+    (folder / "vc.toml").write_text(
+        'sumocfg = "s.sumocfg"\nstep_length_s = 0.1\n[controller]\nformulation = "discrete"\n'
+        f'[coupling]\nmode = "dynamic"\nmin_common_m = {min_common_m}\n'
+    )
+    return folder
+
+
+def test_dynamic_coupling_joins_on_the_trunk_and_releases_before_the_split(tmp_path):
+    r = _run(_dynamic(_split(tmp_path)), {})
+    assert r["collisions"] == 0 and r["min_margin"] >= -1e-9
+    kinds = [(e[1], e[2], e[3]) for e in r["events"]]
+    assert kinds == [("coupling", "k.1", "k.0"), ("decoupling", "k.1", "k.0")]
+    coupled_at, released_at = r["events"][0][5], r["events"][1][5]
+    # Coupled on the trunk with at least min_common_m of common path ahead of k.0, released
+    # before the split signal (trunk coordinate 2000 m).
+    assert coupled_at < released_at < 2000.0
+    assert r["events"][1][6] == "paths diverge ahead"
+
+
+def test_dynamic_coupling_keeps_a_convoy_on_one_path(tmp_path):
+    r = _run(_dynamic(_split(tmp_path), routes=("t0 t1 C", "t0 t1 C")), {})
+    assert r["collisions"] == 0 and r["min_margin"] >= -1e-9
+    assert [(e[1], e[2]) for e in r["events"]] == [("coupling", "k.1")]

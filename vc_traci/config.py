@@ -116,6 +116,16 @@ class DelaySpec:
 
 
 @dataclass(frozen=True)
+class CouplingParams:
+    """How convoys form (``[coupling]``): ``static`` from ``[convoys]``, or ``dynamic``."""
+
+    mode: str = "static"
+    min_common_m: float = 1000.0
+    range_m: float = 500.0
+    check_every_s: float = 1.0
+
+
+@dataclass(frozen=True)
 class Scenario:
     folder: Path
     config_file: Path
@@ -131,6 +141,7 @@ class Scenario:
     station_policy: str = "convoy"
     trains: dict[str, TrainParams] = field(default_factory=dict)  # per vType overrides
     vtypes: dict[str, VTypeInfo] = field(default_factory=dict, repr=False)
+    coupling: CouplingParams = field(default_factory=CouplingParams)
 
     def train_for(self, vtype: str) -> TrainParams:
         """The physics of a vType's trains: ``[trains.<vType>]``, else ``[train]``."""
@@ -759,6 +770,21 @@ def read_platforms(roots) -> dict[str, tuple[float, str]]:
     return out
 
 
+def _coupling(data, step_s: float, src: str) -> CouplingParams:
+    """``[coupling]``, validated: mode, and the dynamic mode's distances and period."""
+    checks.table(data, "coupling", src)
+    checks.check_keys(data, config_schema.names("coupling"), "coupling.", src)
+
+    def get(name):
+        return data.get(name, config_schema.default("coupling", name))
+
+    mode = checks.string(get("mode"), "coupling.mode", src, config_schema.COUPLING_MODES)
+    common = checks.number(get("min_common_m"), "coupling.min_common_m", src, lo=0.0, hi=1e6)
+    reach = checks.number(get("range_m"), "coupling.range_m", src, lo=1.0, hi=1e5)
+    every = checks.number(get("check_every_s"), "coupling.check_every_s", src, lo=step_s, hi=1e4)
+    return CouplingParams(mode, float(common), float(reach), float(every))
+
+
 def _check_platforms(convoys, vehicles, trains, train, d0_m: float, platforms, src) -> None:
     """Station policy ``convoy``: the whole convoy, standing d0 apart, fits every platform its
     leader stops at."""
@@ -965,9 +991,10 @@ def load_scenario(path: str | Path) -> Scenario:
         trains[vtype] = TrainParams.from_mapping(
             {**data.get("train", {}), **tbl}, src, f"trains.{vtype}."
         )
-    if "convoys" not in data:
+    coupling = _coupling(data.get("coupling", {}), step, src)
+    if "convoys" not in data and coupling.mode != "dynamic":
         raise ConfigError("convoys", "missing: which trains form which convoy", src)
-    convoys = _convoys(data["convoys"], vehicles, src)
+    convoys = _convoys(data["convoys"], vehicles, src) if "convoys" in data else []
     _check_members(convoys, vehicles, vtypes, distributions, src)
     check_sorted_departs(files, {t for c in convoys for t in c}, src)
     for i, c in enumerate(convoys):
@@ -1001,4 +1028,5 @@ def load_scenario(path: str | Path) -> Scenario:
         policy,
         trains,
         vtypes,
+        coupling,
     )

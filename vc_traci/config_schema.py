@@ -147,7 +147,24 @@ KEYS: tuple[Key, ...] = (
         "vType must be used by a vehicle",
         default_text="none",
     ),
-    Key("", "convoys", _TABLE, "", REQUIRED, "which trains form which convoy (below)"),
+    Key(
+        "",
+        "convoys",
+        _TABLE,
+        "",
+        COMPUTED,
+        "which trains form which convoy (below)",
+        default_text='required unless `coupling.mode = "dynamic"`',
+    ),
+    Key(
+        "",
+        "coupling",
+        _TABLE,
+        "",
+        COMPUTED,
+        "how convoys form: static (`[convoys]`) or dynamically as trains meet (below)",
+        default_text="static",
+    ),
     Key("", "t2t", _TABLE, "", COMPUTED, "the T2T link (below)", default_text="no delays"),
     # [controller]
     Key(
@@ -360,12 +377,56 @@ KEYS: tuple[Key, ...] = (
     ),
 )
 
-TABLES = ("", "controller", "train", "convoys", "t2t", "t2t.delays")
+COUPLING_MODES = ("static", "dynamic")
+KEYS = KEYS + (
+    # [coupling]
+    Key(
+        "coupling",
+        "mode",
+        _STR,
+        "",
+        "static",
+        "`static`: the `[convoys]`; `dynamic`: a train couples to the train ahead when their "
+        "paths coincide far enough and the RBD already holds, and is released before they "
+        "diverge",
+        choices=COUPLING_MODES,
+    ),
+    Key(
+        "coupling",
+        "min_common_m",
+        _NUM,
+        "m",
+        1000.0,
+        "dynamic: the paths must coincide at least this far ahead of the train ahead",
+        "0 to 1e6",
+    ),
+    Key(
+        "coupling",
+        "range_m",
+        _NUM,
+        "m",
+        500.0,
+        "dynamic: T2T range, the farthest train ahead a train couples to",
+        "1 to 1e5",
+    ),
+    Key(
+        "coupling",
+        "check_every_s",
+        _NUM,
+        "s",
+        1.0,
+        "dynamic: how often trains look for a train to couple to",
+        ">= `step_length_s`, <= 1e4",
+    ),
+)
+
+TABLES = ("", "controller", "train", "convoys", "coupling", "t2t", "t2t.delays")
 _TABLE_TITLES = {
     "": "top level",
     "controller": "`[controller]`",
     "train": "`[train]` and every `[trains.<vType>]`",
     "convoys": "`[convoys]`",
+    "coupling": "`[coupling]`",
     "t2t": "`[t2t]`",
     "t2t.delays": "each `[[t2t.delays]]`",
 }

@@ -62,6 +62,10 @@ CONVOY_COLOURS = (
 ENTRY_TOLERANCE_M = 1e-6  # rounding of departPos sums (fronts d0 apart)
 STOP_LINE_M = 1.0  # SUMO stops a train this far before a red signal
 LEADER_LOOKAHEAD_M = 500.0  # how far ahead a follower looks for trains that are not its own
+# couplings.csv: one row per coupling or decoupling (time [s], position along the follower's
+# route [m] in the frame of its route at that time).
+COUPLING_COLUMNS = ["time", "event", "follower", "predecessor", "edge", "position", "reason"]
+COUPLING_MARGIN_M = 1.0  # a train couples only when its gap exceeds the RBD (5) by this
 RELEASE_MARGIN_M = 30.0  # a diverging follower is released this much before it must brake
 SPEED_MODE_SUMO = 31  # SUMO's default: safe speed, limits, right of way, signals
 # Rail signal states that let a train pass (SUMO: G/g green, O/o off).
@@ -164,6 +168,8 @@ class VirtualCouplingListener(StepListener):
         self._signal_states: dict[str, str] = {}
         self._subscribed_signals: set[str] = set()
         self._offsets_dirty = True
+        self._dynamic = control and scenario.coupling.mode == "dynamic"
+        self._next_coupling_check = 0.0
         self.p_offset = np.zeros(0)  # predecessor position in its follower's route frame - own
         self.release_at = np.zeros(0)  # follower coordinate of the signal before a divergence
         self.stops: StationStops | None = None
@@ -214,21 +220,25 @@ class VirtualCouplingListener(StepListener):
                     str(self.scenario.config_file),
                 )
             self._check_entry(vid)
-            # Speed mode 0: SUMO applies the commanded speed exactly; its stops would override
-            # setSpeed (it brakes a train flagged at a stop), so the controller owns dwelling.
-            api.vehicle.setSpeedMode(vid, SPEED_MODE_COMMANDED)
-            points = {sid: end for sid, _, end in self.route_info[vid]["stations"]}
-            self.stop_ids[vid] = [
-                (st.stoppingPlaceID, st.duration)
-                for st in api.vehicle.getStops(vid)
-                if st.stoppingPlaceID in points and points[st.stoppingPlaceID] > self.base_m[vid]
-            ]
-            self.stop_plan[vid] = [(points[sid], d) for sid, d in self.stop_ids[vid]]
-            # Trains that are not its predecessor, ahead on its path (movement authority).
-            api.vehicle.subscribeLeader(vid, LEADER_LOOKAHEAD_M)
-            while api.vehicle.getStops(vid):
-                api.vehicle.replaceStop(vid, 0, "")
-            self.handed_over.add(vid)
+            self._hand_over(vid, self.base_m[vid])
+
+    def _hand_over(self, vid: str, position_m: float) -> None:
+        """Put a train under the controller: speed mode 0 (SUMO applies the commanded speed
+        exactly; its stops would override setSpeed, so the controller owns dwelling), its
+        remaining stops kept as the plan, the train ahead watched for the authority."""
+        api = self.api
+        api.vehicle.setSpeedMode(vid, SPEED_MODE_COMMANDED)
+        points = {sid: end for sid, _, end in self.route_info[vid]["stations"]}
+        self.stop_ids[vid] = [
+            (st.stoppingPlaceID, st.duration)
+            for st in api.vehicle.getStops(vid)
+            if st.stoppingPlaceID in points and points[st.stoppingPlaceID] > position_m
+        ]
+        self.stop_plan[vid] = [(points[sid], d) for sid, d in self.stop_ids[vid]]
+        api.vehicle.subscribeLeader(vid, LEADER_LOOKAHEAD_M)
+        while api.vehicle.getStops(vid):
+            api.vehicle.replaceStop(vid, 0, "")
+        self.handed_over.add(vid)
 
     def _rebuild_arrays(self) -> None:
         """Recompute row indices after vehicles came or went (rare; not per step)."""
@@ -408,6 +418,86 @@ class VirtualCouplingListener(StepListener):
         self._offsets_dirty = pending
         for f in off_path:
             self._release(f, "predecessor off its path")
+
+    def _couple_trains(self) -> None:
+        """Dynamic coupling: a SUMO-driven train couples to the train ahead of it when that
+        train is within T2T range on its path, their paths coincide for ``min_common_m``
+        ahead (or to where one of them leaves), they serve the same stations on that stretch,
+        and the RBD (5) already holds with a margin, so that handing it from SUMO's authority
+        to the RBD barrier changes nothing at once. Logged in ``coupling_events``."""
+        api, cp, c = self.api, self.scenario.coupling, self._c
+        d0 = self.scenario.controller.d0_m
+        coupled = False
+        for x in list(self.ids):
+            if x in self.handed_over or x in self.predecessor_of:
+                continue
+            i = self.row_of[x]
+            if not np.isfinite(self.position[i]) or api.vehicle.isStopped(x):
+                continue
+            lead = api.vehicle.getLeader(x, cp.range_m)
+            if not lead or lead[0] not in self.row_of or x in self._convoy_of_follower(lead[0]):
+                continue
+            y, gap = lead[0], lead[1] + self.min_gap[x]
+            j = self.row_of[y]
+            fx, fy = self.train_of[x], self.train_of[y]
+            safe = float(
+                spacing.safe_gap(
+                    self.speed[i], self.speed[j], fx.service_brake, fy.emergency_brake, d0
+                )
+            )
+            if gap < safe + COUPLING_MARGIN_M:
+                continue
+            common, same_stops = self._common_path(x, y)
+            # Hysteresis: never couple where it would be released again at once.
+            v = float(self.speed[i])
+            release_reach = v * v / (2.0 * fx.service_brake) + 2.0 * v * self.dt_s
+            need = max(cp.min_common_m, release_reach + RELEASE_MARGIN_M + 100.0)
+            if common < need or not same_stops:
+                continue
+            self.predecessor_of[x] = y
+            self._hand_over(x, float(self.position[i]))
+            edge = self.results[i][c.VAR_ROAD_ID]
+            self.coupling_events.append(
+                (self.time_s, "coupling", x, y, edge, float(self.position[i]), "paths coincide")
+            )
+            coupled = True
+        if coupled:
+            self._rebuild_arrays()
+
+    def _common_path(self, x: str, y: str) -> tuple[float, bool]:
+        """How far [m] ahead of ``y`` the routes of ``x`` and ``y`` coincide (inf when one of
+        them ends on the common stretch), and whether both stop at the same stations there."""
+        api = self.api
+        road = self.results[self.row_of[y]][self._c.VAR_ROAD_ID]
+        if road.startswith(":"):
+            return -np.inf, False
+        xi, yi = self.route_info[x], self.route_info[y]
+        xe, ye = xi["edges"], yi["edges"]
+        k = next((k for k in range(api.vehicle.getRouteIndex(x), len(xe)) if xe[k] == road), None)
+        if k is None:
+            return -np.inf, False
+        m, q = k, api.vehicle.getRouteIndex(y)
+        while m < len(xe) and q < len(ye) and xe[m] == ye[q]:
+            m, q = m + 1, q + 1
+        end = xi["index_start"][m] if m < len(xe) and q < len(ye) else np.inf
+        y_pos = xi["index_start"][k] + self.results[self.row_of[y]][self._c.VAR_LANEPOSITION]
+        x_pos = float(self.position[self.row_of[x]])
+        stretch = (x_pos, end)
+
+        def stops(vid, info, frame_shift):
+            on = {
+                sid for sid, a, b in info["stations"] if stretch[0] < b + frame_shift < stretch[1]
+            }
+            return {st.stoppingPlaceID for st in api.vehicle.getStops(vid)} & on
+
+        # y's stations in x's frame: shift by the offset of the common edge.
+        shift = xi["index_start"][k] - yi["index_start"][api.vehicle.getRouteIndex(y)]
+        if y in self.handed_over:
+            y_stops = {sid for sid, _ in self.stop_ids.get(y, [])}
+            y_stops &= {sid for sid, a, b in yi["stations"] if stretch[0] < b + shift < stretch[1]}
+        else:
+            y_stops = stops(y, yi, shift)
+        return end - y_pos, stops(x, xi, 0.0) == y_stops
 
     def _release_diverging(self) -> None:
         """Release every follower that could no longer stop at SB before the signal that
@@ -627,6 +717,9 @@ class VirtualCouplingListener(StepListener):
         self.time_s = self.api.simulation.getTime()
         self._update_membership()
         self.read_state()
+        if self._dynamic and self.time_s + 1e-9 >= self._next_coupling_check:
+            self._next_coupling_check = self.time_s + self.scenario.coupling.check_every_s
+            self._couple_trains()
         if not (self.control and self.followers):
             self.last_output = None
             return True

@@ -18,7 +18,7 @@ from ..config import Scenario
 from ..errors import ConfigError
 from ..outputs import rounded
 from . import connection
-from .plugin import TELEPORT_OPTIONS, VirtualCouplingListener
+from .plugin import COUPLING_COLUMNS, TELEPORT_OPTIONS, VirtualCouplingListener
 from .recorder import RunRecorder
 
 GUI_DELAY_MS = 100  # sumo-gui's pause per step, so trains can be followed
@@ -248,6 +248,11 @@ def run_scenario(
     convoy_of = scenario.convoy_of
     stops = metrics.station_table(recorder.stop_events(), convoy_of)
     passes = recorder.pass_events()
+    import pandas as pd
+
+    couplings = pd.DataFrame(listener.coupling_events, columns=COUPLING_COLUMNS)
+    if scenario.coupling.mode == "dynamic" and len(couplings):
+        passes = passes.assign(convoy=metrics.convoy_labels(passes, couplings))
     headways = metrics.headway_table(passes, convoy_of)
     positions = listener.geometry.station_positions()
     order = sorted(set(passes["station"]), key=lambda sid: positions.get(sid, float("inf")))
@@ -260,7 +265,15 @@ def run_scenario(
         "stations": stations,
         "warmup_s": warmup_s,
         "line_capacity": metrics.line_capacity(stations),
-        "followers": len(scenario.predecessor) if vc else 0,
+        # Trains that were followers at some time (dynamic coupling: those that coupled).
+        "followers": len(
+            set(scenario.predecessor)
+            | set(couplings.loc[couplings["event"] == "coupling", "follower"])
+        )
+        if vc
+        else 0,
+        "couplings": int((couplings["event"] == "coupling").sum()),
+        "decouplings": int((couplings["event"] == "decoupling").sum()),
         "convoys": {
             name: list(c) for name, c in zip(scenario.convoy_names, scenario.convoys, strict=True)
         },
@@ -293,6 +306,7 @@ def run_scenario(
     atomic.write_csv(out_dir / "stations.csv", tidy(stops))
     atomic.write_csv(out_dir / "headways.csv", tidy(headways))
     atomic.write_csv(out_dir / "passes.csv", tidy(passes))
+    atomic.write_csv(out_dir / "couplings.csv", couplings)
     figures = []
     if plots:
         from analysis import run_plots
