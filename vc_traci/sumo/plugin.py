@@ -363,7 +363,11 @@ class VirtualCouplingListener(StepListener):
         if ahead.any():
             red = self._signal_red()[self.sig_pair] & ahead
             head = self._convoy_head(p_pos)
-            passed = self.sig_coord < np.where(np.isfinite(head), head, -np.inf)[:, None]
+            # Only a coupled follower (its predecessor is the train right ahead of it, within
+            # T2T range) passes reds behind its leader.
+            coupled = self._leader_is_predecessor()
+            head = np.where(coupled & np.isfinite(head), head, -np.inf)
+            passed = self.sig_coord < head[:, None]
             contested = red & passed & self.sig_merge
             if contested.any():
                 passed = passed & ~self._rivals(contested)
@@ -529,6 +533,15 @@ class VirtualCouplingListener(StepListener):
         self.coupling_events.append((self.time_s, "decoupling", f, pred, edge, pos, reason))
         self.handed_over.discard(f)
         self._rebuild_arrays()
+
+    def _leader_is_predecessor(self) -> np.ndarray:
+        """Per follower: is the first train ahead of it on its path its predecessor?"""
+        leader = self._c.VAR_LEADER
+        out = np.zeros(len(self.followers), dtype=bool)
+        for j, f in enumerate(self.followers):
+            lead = self.results[self.f_rows[j]].get(leader)
+            out[j] = bool(lead and lead[0] == self.predecessor_of.get(f))
+        return out
 
     def _convoy_head(self, p_pos: np.ndarray) -> np.ndarray:
         """Front of each follower's convoy leader [m, in the follower's route frame]: its

@@ -94,8 +94,14 @@ class RouteGeometry:
                 for length, limit in self._via_lanes(lane, edges[i + 1]):
                     limit_from(s, limit)
                     s += length
+        # A station on an edge the route passes twice (a loop) is on the route twice.
         stations = sorted(
-            ((sid, starts[e] + a, starts[e] + b) for sid, e, a, b in self.stops if e in starts),
+            (
+                (sid, index_starts[i] + a, index_starts[i] + b)
+                for i, edge in enumerate(edges)
+                for sid, e, a, b in self.stops
+                if e == edge
+            ),
             key=lambda x: x[2],
         )
         info = {
