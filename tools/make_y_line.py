@@ -114,10 +114,11 @@ DWELL = {
 }
 
 # Timetable: cycle k = 0..N_CYCLES-1 of CYCLE_S. A departs A1 at CYCLE_S k, B departs B1 at
-# CYCLE_S k + B_OFFSET_S (so a B train passes J1 about CYCLE_S / 2 after the A train).
+# CYCLE_S k + B_OFFSET_S (so a B train reaches J1 about 40 s after the A train and can couple to
+# it on the trunk).
 CYCLE_S = 240
 N_CYCLES = 15
-B_OFFSET_S = 220
+B_OFFSET_S = 140
 A_DEST = "CD"  # A of cycle k goes to A_DEST[k % 2]
 B_DEST = "DDCC"  # B of cycle k goes to B_DEST[k % 4]
 A_PAIRS = {0, 4, 8, 12}  # cycles in which A runs a pair (leader + follower, one route)

@@ -28,7 +28,7 @@
         <stop busStop="C1" duration="25"/>
         <stop busStop="C2" duration="33"/>
     </vehicle>
-    <vehicle id="B00" type="metro" route="B_D" depart="220" departPos="440" departSpeed="0" arrivalPos="max">
+    <vehicle id="B00" type="metro" route="B_D" depart="140" departPos="440" departSpeed="0" arrivalPos="max">
         <stop busStop="B1" duration="30"/>
         <stop busStop="B2" duration="28"/>
         <stop busStop="T1" duration="40"/>
@@ -49,7 +49,7 @@
         <stop busStop="D1" duration="30"/>
         <stop busStop="D2" duration="40"/>
     </vehicle>
-    <vehicle id="B01" type="metro" route="B_D" depart="460" departPos="440" departSpeed="0" arrivalPos="max">
+    <vehicle id="B01" type="metro" route="B_D" depart="380" departPos="440" departSpeed="0" arrivalPos="max">
         <stop busStop="B1" duration="30"/>
         <stop busStop="B2" duration="28"/>
         <stop busStop="T1" duration="40"/>
@@ -70,7 +70,7 @@
         <stop busStop="C1" duration="25"/>
         <stop busStop="C2" duration="33"/>
     </vehicle>
-    <vehicle id="B02" type="metro" route="B_C" depart="700" departPos="440" departSpeed="0" arrivalPos="max">
+    <vehicle id="B02" type="metro" route="B_C" depart="620" departPos="440" departSpeed="0" arrivalPos="max">
         <stop busStop="B1" duration="30"/>
         <stop busStop="B2" duration="28"/>
         <stop busStop="T1" duration="40"/>
@@ -80,7 +80,7 @@
         <stop busStop="C1" duration="25"/>
         <stop busStop="C2" duration="33"/>
     </vehicle>
-    <vehicle id="B03" type="metro" route="B_C" depart="700" departPos="330" departSpeed="0" arrivalPos="max" insertionChecks="none">
+    <vehicle id="B03" type="metro" route="B_C" depart="620" departPos="330" departSpeed="0" arrivalPos="max" insertionChecks="none">
         <stop busStop="B1" duration="30"/>
         <stop busStop="B2" duration="28"/>
         <stop busStop="T1" duration="40"/>
@@ -101,7 +101,7 @@
         <stop busStop="D1" duration="30"/>
         <stop busStop="D2" duration="40"/>
     </vehicle>
-    <vehicle id="B04" type="metro" route="B_C" depart="940" departPos="440" departSpeed="0" arrivalPos="max">
+    <vehicle id="B04" type="metro" route="B_C" depart="860" departPos="440" departSpeed="0" arrivalPos="max">
         <stop busStop="B1" duration="30"/>
         <stop busStop="B2" duration="28"/>
         <stop busStop="T1" duration="40"/>
@@ -133,7 +133,7 @@
         <stop busStop="C1" duration="25"/>
         <stop busStop="C2" duration="33"/>
     </vehicle>
-    <vehicle id="B05" type="metro" route="B_D" depart="1180" departPos="440" departSpeed="0" arrivalPos="max">
+    <vehicle id="B05" type="metro" route="B_D" depart="1100" departPos="440" departSpeed="0" arrivalPos="max">
         <stop busStop="B1" duration="30"/>
         <stop busStop="B2" duration="28"/>
         <stop busStop="T1" duration="40"/>
@@ -154,7 +154,7 @@
         <stop busStop="D1" duration="30"/>
         <stop busStop="D2" duration="40"/>
     </vehicle>
-    <vehicle id="B06" type="metro" route="B_D" depart="1420" departPos="440" departSpeed="0" arrivalPos="max">
+    <vehicle id="B06" type="metro" route="B_D" depart="1340" departPos="440" departSpeed="0" arrivalPos="max">
         <stop busStop="B1" duration="30"/>
         <stop busStop="B2" duration="28"/>
         <stop busStop="T1" duration="40"/>
@@ -175,7 +175,7 @@
         <stop busStop="C1" duration="25"/>
         <stop busStop="C2" duration="33"/>
     </vehicle>
-    <vehicle id="B07" type="metro" route="B_C" depart="1660" departPos="440" departSpeed="0" arrivalPos="max">
+    <vehicle id="B07" type="metro" route="B_C" depart="1580" departPos="440" departSpeed="0" arrivalPos="max">
         <stop busStop="B1" duration="30"/>
         <stop busStop="B2" duration="28"/>
         <stop busStop="T1" duration="40"/>
@@ -196,7 +196,7 @@
         <stop busStop="D1" duration="30"/>
         <stop busStop="D2" duration="40"/>
     </vehicle>
-    <vehicle id="B08" type="metro" route="B_C" depart="1900" departPos="440" departSpeed="0" arrivalPos="max">
+    <vehicle id="B08" type="metro" route="B_C" depart="1820" departPos="440" departSpeed="0" arrivalPos="max">
         <stop busStop="B1" duration="30"/>
         <stop busStop="B2" duration="28"/>
         <stop busStop="T1" duration="40"/>
@@ -228,7 +228,7 @@
         <stop busStop="C1" duration="25"/>
         <stop busStop="C2" duration="33"/>
     </vehicle>
-    <vehicle id="B09" type="metro" route="B_D" depart="2140" departPos="440" departSpeed="0" arrivalPos="max">
+    <vehicle id="B09" type="metro" route="B_D" depart="2060" departPos="440" departSpeed="0" arrivalPos="max">
         <stop busStop="B1" duration="30"/>
         <stop busStop="B2" duration="28"/>
         <stop busStop="T1" duration="40"/>
@@ -249,7 +249,7 @@
         <stop busStop="D1" duration="30"/>
         <stop busStop="D2" duration="40"/>
     </vehicle>
-    <vehicle id="B10" type="metro" route="B_D" depart="2380" departPos="440" departSpeed="0" arrivalPos="max">
+    <vehicle id="B10" type="metro" route="B_D" depart="2300" departPos="440" departSpeed="0" arrivalPos="max">
         <stop busStop="B1" duration="30"/>
         <stop busStop="B2" duration="28"/>
         <stop busStop="T1" duration="40"/>
@@ -270,7 +270,7 @@
         <stop busStop="C1" duration="25"/>
         <stop busStop="C2" duration="33"/>
     </vehicle>
-    <vehicle id="B11" type="metro" route="B_C" depart="2620" departPos="440" departSpeed="0" arrivalPos="max">
+    <vehicle id="B11" type="metro" route="B_C" depart="2540" departPos="440" departSpeed="0" arrivalPos="max">
         <stop busStop="B1" duration="30"/>
         <stop busStop="B2" duration="28"/>
         <stop busStop="T1" duration="40"/>
@@ -280,7 +280,7 @@
         <stop busStop="C1" duration="25"/>
         <stop busStop="C2" duration="33"/>
     </vehicle>
-    <vehicle id="B12" type="metro" route="B_C" depart="2620" departPos="330" departSpeed="0" arrivalPos="max" insertionChecks="none">
+    <vehicle id="B12" type="metro" route="B_C" depart="2540" departPos="330" departSpeed="0" arrivalPos="max" insertionChecks="none">
         <stop busStop="B1" duration="30"/>
         <stop busStop="B2" duration="28"/>
         <stop busStop="T1" duration="40"/>
@@ -301,7 +301,7 @@
         <stop busStop="D1" duration="30"/>
         <stop busStop="D2" duration="40"/>
     </vehicle>
-    <vehicle id="B13" type="metro" route="B_C" depart="2860" departPos="440" departSpeed="0" arrivalPos="max">
+    <vehicle id="B13" type="metro" route="B_C" depart="2780" departPos="440" departSpeed="0" arrivalPos="max">
         <stop busStop="B1" duration="30"/>
         <stop busStop="B2" duration="28"/>
         <stop busStop="T1" duration="40"/>
@@ -333,7 +333,7 @@
         <stop busStop="C1" duration="25"/>
         <stop busStop="C2" duration="33"/>
     </vehicle>
-    <vehicle id="B14" type="metro" route="B_D" depart="3100" departPos="440" departSpeed="0" arrivalPos="max">
+    <vehicle id="B14" type="metro" route="B_D" depart="3020" departPos="440" departSpeed="0" arrivalPos="max">
         <stop busStop="B1" duration="30"/>
         <stop busStop="B2" duration="28"/>
         <stop busStop="T1" duration="40"/>
@@ -354,7 +354,7 @@
         <stop busStop="D1" duration="30"/>
         <stop busStop="D2" duration="40"/>
     </vehicle>
-    <vehicle id="B15" type="metro" route="B_D" depart="3340" departPos="440" departSpeed="0" arrivalPos="max">
+    <vehicle id="B15" type="metro" route="B_D" depart="3260" departPos="440" departSpeed="0" arrivalPos="max">
         <stop busStop="B1" duration="30"/>
         <stop busStop="B2" duration="28"/>
         <stop busStop="T1" duration="40"/>
@@ -375,7 +375,7 @@
         <stop busStop="C1" duration="25"/>
         <stop busStop="C2" duration="33"/>
     </vehicle>
-    <vehicle id="B16" type="metro" route="B_C" depart="3580" departPos="440" departSpeed="0" arrivalPos="max">
+    <vehicle id="B16" type="metro" route="B_C" depart="3500" departPos="440" departSpeed="0" arrivalPos="max">
         <stop busStop="B1" duration="30"/>
         <stop busStop="B2" duration="28"/>
         <stop busStop="T1" duration="40"/>

@@ -67,6 +67,8 @@ LEADER_LOOKAHEAD_M = 500.0  # how far ahead a follower looks for trains that are
 COUPLING_COLUMNS = ["time", "event", "follower", "predecessor", "edge", "position", "reason"]
 COUPLING_MARGIN_M = 1.0  # a train couples only when its gap exceeds the RBD (5) by this
 RELEASE_MARGIN_M = 30.0  # a diverging follower is released this much before it must brake
+OPENING_ZONE_M = 1500.0  # before a release the follower opens the gap to SUMO's own following
+SUMO_RAIL_FOLLOW_MARGIN_M = 50.0  # MSCFModel_Rail::followSpeed: margin behind a train >= 30 km/h
 SPEED_MODE_SUMO = 31  # SUMO's default: safe speed, limits, right of way, signals
 # Rail signal states that let a train pass (SUMO: G/g green, O/o off).
 _PROCEED_CODES = np.frombuffer(b"GgOo", dtype=np.uint8)
@@ -171,6 +173,7 @@ class VirtualCouplingListener(StepListener):
         self._dynamic = control and scenario.coupling.mode == "dynamic"
         self._next_coupling_check = 0.0
         self.p_offset = np.zeros(0)  # predecessor position in its follower's route frame - own
+        self._cross = np.zeros(0, dtype=bool)  # followers on another route than their predecessor
         self.release_at = np.zeros(0)  # follower coordinate of the signal before a divergence
         self.stops: StationStops | None = None
         self._stop_state: dict[str, tuple[int, float]] = {}
@@ -278,6 +281,7 @@ class VirtualCouplingListener(StepListener):
         self._offsets_dirty = True
         self.p_offset = np.zeros(len(self.followers))
         self._offset_any = False
+        self._cross = np.zeros(len(self.followers), dtype=bool)
         self.release_at = np.full(len(self.followers), np.inf)
         # A predecessor that has left the network keeps running, as far as its follower knows,
         # at the speed it left with (at least standing beyond the end of the follower's route):
@@ -378,10 +382,17 @@ class VirtualCouplingListener(StepListener):
             authority = np.full(len(self.followers), np.inf)
         leader = self._c.VAR_LEADER
         d0 = self.scenario.controller.d0_m
+        opening = f_pos >= self.release_at - OPENING_ZONE_M
         for j, f in enumerate(self.followers):
             lead = self.results[self.f_rows[j]].get(leader)
-            if lead and lead[0] and lead[0] != self.predecessor_of.get(f):
-                authority[j] = min(authority[j], lead[1] + self.min_gap[f] - d0)
+            if not (lead and lead[0]):
+                continue
+            gap = lead[1] + self.min_gap[f]
+            if lead[0] != self.predecessor_of.get(f):
+                authority[j] = min(authority[j], gap - d0)
+            elif opening[j]:
+                # About to be released: open the gap to what SUMO's own following keeps.
+                authority[j] = min(authority[j], gap - SUMO_RAIL_FOLLOW_MARGIN_M - STOP_LINE_M)
         return authority
 
     def _update_paths(self) -> None:
@@ -419,6 +430,17 @@ class VirtualCouplingListener(StepListener):
                 release_at[j] = before[-1] if before else fi["index_start"][m]
         self.p_offset, self.release_at = off, release_at
         self._offset_any = bool(np.any(off != 0.0))
+        self._cross = (
+            np.array(
+                [
+                    self.route_info[f] is not self.route_info.get(self.predecessor_of[f])
+                    for f in self.followers
+                ],
+                dtype=bool,
+            )
+            & np.isfinite(off)
+            & (self.p_rows >= 0)
+        )
         self._offsets_dirty = pending
         for f in off_path:
             self._release(f, "predecessor off its path")
@@ -502,6 +524,20 @@ class VirtualCouplingListener(StepListener):
         else:
             y_stops = stops(y, yi, shift)
         return end - y_pos, stops(x, xi, 0.0) == y_stops
+
+    def _refresh_offsets(self) -> None:
+        """Followers on another route than their predecessor: the predecessor's position in
+        the follower's frame from SUMO's own gap along the follower's path (the routes' frames
+        differ by the junction lanes each took; the gap is SUMO's geometry, exactly)."""
+        leader = self._c.VAR_LEADER
+        for j in np.flatnonzero(self._cross).tolist():
+            f = self.followers[j]
+            lead = self.results[self.f_rows[j]].get(leader)
+            if lead and lead[0] == self.predecessor_of.get(f):
+                front = self.position[self.f_rows[j]] + lead[1] + self.min_gap[f]
+                pred_front = front + self.pred_length_m[j]
+                self.p_offset[j] = pred_front - self.position[self.p_rows[j]]
+        self._offset_any = True
 
     def _release_diverging(self) -> None:
         """Release every follower that could no longer stop at SB before the signal that
@@ -736,13 +772,21 @@ class VirtualCouplingListener(StepListener):
         if not (self.control and self.followers):
             self.last_output = None
             return True
-        if self._offsets_dirty:
-            self._update_paths()
-        if np.isfinite(self.release_at).any():
-            self._release_diverging()
+        # Paths before control: a release rebuilds the arrays, so look again (each pass
+        # releases at least one follower or ends).
+        for _ in range(len(self.followers) + 1):
+            if self._offsets_dirty:
+                self._update_paths()
+            before = len(self.followers)
+            if np.isfinite(self.release_at).any():
+                self._release_diverging()
+            if len(self.followers) == before and not self._offsets_dirty:
+                break
         if not self.followers:
             self.last_output = None
             return True
+        if self._cross.any():
+            self._refresh_offsets()
         p_pos, p_v, p_a, _ = self.predecessor_state()
         f_pos, f_v = self.position[self.f_rows], self.speed[self.f_rows]
         # Speed limits: the track's, with the braking curve to every lower limit ahead (at
