@@ -1,7 +1,8 @@
 """``python -m analysis DIR``: draw the figures of a saved output folder.
 
 Works on a ``run`` folder (the same figures ``run`` draws: train graph, RBD margin, station
-throughput), a ``paper`` case folder, a ``compare``
+throughput; for a run that was interrupted or killed, from its ``*.partial.csv`` files, read up
+to their last whole line and titled "(partial)"), a ``paper`` case folder, a ``compare``
 folder (comparison.csv) or a ``sweep`` folder (results.csv), without re-simulating.
 """
 
@@ -25,6 +26,8 @@ def regenerate(folder: Path) -> list[Path]:
     for case in [folder] + [d for d in sorted(folder.iterdir()) if d.is_dir()]:
         traj = case / "trajectory.csv"
         if not traj.is_file():
+            if (case / "trajectory.partial.csv").is_file():
+                written += run_plots.plot_run(case)
             continue
         if (case / "stations.csv").is_file():
             written += run_plots.plot_run(case)

@@ -17,6 +17,7 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from vc_traci import atomic  # noqa: E402
+from vc_traci.outputs import read_csv_whole_lines  # noqa: E402
 
 MAX_LEGEND = 24  # convoys named in a legend; more get one entry per colour cycle
 
@@ -26,6 +27,30 @@ def _save(fig, path: Path) -> Path:
     atomic.save_figure(path, fig)
     plt.close(fig)
     return path
+
+
+def trajectory_file(run_dir: Path) -> tuple[Path | None, bool]:
+    """The run's trajectory and whether it is partial: ``trajectory.csv``, else the
+    ``trajectory.partial.csv`` of an interrupted or killed run."""
+    for name, partial in (("trajectory.csv", False), ("trajectory.partial.csv", True)):
+        if (run_dir / name).is_file():
+            return run_dir / name, partial
+    return None, False
+
+
+def _read_trajectory(run_dir: Path, columns: list[str]):
+    """(frame, " (partial)" or "") of the run's trajectory; (None, "") without one. A partial
+    file is read up to its last whole line."""
+    path, partial = trajectory_file(run_dir)
+    if path is None:
+        return None, ""
+    if partial:
+        frame = read_csv_whole_lines(path)
+        frame = (
+            frame[columns] if set(columns) <= set(frame.columns) else pd.DataFrame(columns=columns)
+        )
+        return frame, " (partial)"
+    return pd.read_csv(path, usecols=columns), ""
 
 
 def _summary(run_dir: Path) -> dict:
@@ -48,10 +73,9 @@ def plot_train_graph(
 ) -> Path | None:
     """Distance along the line [km] against time [min] for every train, coloured by convoy
     (a legend names them), stations as dotted lines."""
-    traj_file = run_dir / "trajectory.csv"
-    if not traj_file.is_file():
+    traj, partial = _read_trajectory(run_dir, ["time", "train", "position"])
+    if traj is None:
         return None
-    traj = pd.read_csv(traj_file, usecols=["time", "train", "position"])
     summary = summary if summary is not None else _summary(run_dir)
     convoy_of = _convoy_of(summary)
     traj["convoy"] = [convoy_of.get(t, t) for t in traj["train"]]
@@ -73,7 +97,7 @@ def plot_train_graph(
     ax.set(
         xlabel="time [min]",
         ylabel="distance along the route [km]",
-        title=f"Train graph {title}".strip(),
+        title=f"Train graph {title}{partial}".strip(),
     )
     ax.grid(alpha=0.2)
     more = len(convoys) - len(labelled)
@@ -90,10 +114,9 @@ def plot_train_graph(
 def plot_rbd_margin(run_dir: Path, path: Path | None = None) -> Path | None:
     """Every follower's true RBD margin d - d* (4)-(6) over time [m], symmetric-log scale so
     that metres and centimetres both show; below 0 is a violation."""
-    traj_file = run_dir / "trajectory.csv"
-    if not traj_file.is_file():
+    traj, partial = _read_trajectory(run_dir, ["time", "train", "gap", "safe_gap"])
+    if traj is None:
         return None
-    traj = pd.read_csv(traj_file, usecols=["time", "train", "gap", "safe_gap"])
     traj = traj.dropna(subset=["gap", "safe_gap"])
     if traj.empty:
         return None
@@ -107,7 +130,8 @@ def plot_rbd_margin(run_dir: Path, path: Path | None = None) -> Path | None:
     ax.set(
         xlabel="time [min]",
         ylabel="gap - safe gap [m]",
-        title=f"Followers' RBD margin (min {worst:.3g} m, {traj['train'].nunique()} followers)",
+        title=f"Followers' RBD margin (min {worst:.3g} m, {traj['train'].nunique()} followers)"
+        + partial,
     )
     ax.grid(alpha=0.2)
     ax.legend(fontsize=8, loc="upper right")
@@ -157,7 +181,9 @@ def plot_station_throughput(
 
 def plot_run(run_dir: str | Path, summary: dict | None = None) -> list[Path]:
     """All figures of a run folder (``summary``: its summary.json, if not written yet);
-    returns the paths written."""
+    returns the paths written. A folder of an interrupted or killed run (its
+    ``*.partial.csv``) gets the train graph and the RBD margin, titled "(partial)"; the
+    station throughput needs summary.json."""
     run_dir = Path(run_dir)
     made = [
         plot_train_graph(run_dir, title=f"({run_dir.name})", summary=summary),

@@ -1,6 +1,8 @@
 """Command line: parses arguments and calls library functions, nothing else.
 
 Errors the user can fix (bad files, bad parameters) print one line and exit with code 2.
+``run`` exits with code 3 when it stopped on a deadlock and 130 when interrupted (SIGINT,
+SIGTERM; its partial result is kept).
 """
 
 from __future__ import annotations
@@ -12,6 +14,8 @@ import sys
 from .errors import VcTraciError
 
 MAX_STEPS = 10_000_000  # a run of more steps than this is refused (memory and time)
+EXIT_DEADLOCK = 3  # run: stopped because no train moved for deadlock_after_s
+EXIT_INTERRUPTED = 130  # run: SIGINT or SIGTERM (partial result kept)
 PAPER_DURATION_S = 200.0  # paper.run_paper's case length
 
 
@@ -162,7 +166,7 @@ def _cmd_bench(args) -> int:
 
 def _cmd_run(args) -> int:
     from .config import load_scenario
-    from .sumo.runner import format_summary, run_scenario
+    from .sumo.runner import RunInterrupted, format_summary, run_scenario
 
     scenario = load_scenario(args.scenario)
     if args.out is None:
@@ -174,25 +178,42 @@ def _cmd_run(args) -> int:
     from dataclasses import replace
 
     if args.end is not None:
+        if args.end / scenario.step_length_s > MAX_STEPS:
+            from .errors import ConfigError
+
+            raise ConfigError(
+                "--end",
+                f"{args.end:g} s / step_length_s {scenario.step_length_s:g} s = "
+                f"{args.end / scenario.step_length_s:.3g} steps, more than {MAX_STEPS:.0e}",
+            )
         scenario = replace(scenario, end_s=args.end)
+    if args.deadlock_after is not None:
+        scenario = replace(scenario, deadlock_after_s=args.deadlock_after)
     extra = list(args.sumo_args or [])
     if args.seed is not None:
         extra += ["--seed", str(args.seed)]
-    result = run_scenario(
-        scenario,
-        args.out,
-        vc=not args.no_vc,
-        gui=args.gui,
-        progress=not args.no_progress,
-        extra_sumo_args=extra,
-        plots=not args.no_plots,
-        quit_on_end=args.quit_on_end,
-        command_line=["python", "-m", "vc_traci", *sys.argv[1:]],
-    )
+    try:
+        result = run_scenario(
+            scenario,
+            args.out,
+            vc=not args.no_vc,
+            gui=args.gui,
+            progress=not args.no_progress,
+            extra_sumo_args=extra,
+            plots=not args.no_plots,
+            quit_on_end=args.quit_on_end,
+            command_line=["python", "-m", "vc_traci", *sys.argv[1:]],
+        )
+    except RunInterrupted as stopped:
+        print(stopped.message, file=sys.stderr)
+        return EXIT_INTERRUPTED
     print(format_summary(result.summary))
     print(f"outputs in {result.out_dir}")
     for figure in result.figures:
         print(f"figure: {figure}")
+    if result.deadlock_message:
+        print(result.deadlock_message, file=sys.stderr)
+        return EXIT_DEADLOCK
     return 0
 
 
@@ -340,7 +361,15 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--end",
         type=_number(float, 0.0, 1e9, lo_open=True),
-        help="simulate until this time [s] (default: vc.toml's end_s, else the sumocfg's end)",
+        help="simulate until this time [s] (default: vc.toml's end_s, else the sumocfg's end; "
+        "without any, until no train is left or expected)",
+    )
+    p.add_argument(
+        "--deadlock-after",
+        type=_number(float, 0.0, 1e9, lo_open=True),
+        metavar="S",
+        help="stop (exit code 3) when no train has moved for this long [s] (default: "
+        "vc.toml's deadlock_after_s, 600)",
     )
     p.add_argument("--seed", type=_number(int, 0, 2**31 - 1), help="SUMO's random seed")
     p.add_argument(
@@ -479,4 +508,4 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
-        return 130
+        return EXIT_INTERRUPTED

@@ -131,6 +131,7 @@ class Scenario:
     station_policy: str = "convoy"
     trains: dict[str, TrainParams] = field(default_factory=dict)  # per vType overrides
     vtypes: dict[str, VTypeInfo] = field(default_factory=dict, repr=False)
+    deadlock_after_s: float = 600.0  # no train moved for this long: the run stops (deadlock)
 
     def train_for(self, vtype: str) -> TrainParams:
         """The physics of a vType's trains: ``[trains.<vType>]``, else ``[train]``."""
@@ -937,6 +938,14 @@ def load_scenario(path: str | Path) -> Scenario:
     )
     if every < step - 1e-12:
         raise ConfigError("trajectory_every_s", f"must be >= step_length_s = {step}", src)
+    deadlock_after = checks.number(
+        data.get("deadlock_after_s", config_schema.default("", "deadlock_after_s")),
+        "deadlock_after_s",
+        src,
+        lo=0.0,
+        lo_open=True,
+        hi=checks.MAX_TIME_S,
+    )
 
     policy = checks.string(
         data.get("station_policy", config_schema.default("", "station_policy")),
@@ -1001,4 +1010,5 @@ def load_scenario(path: str | Path) -> Scenario:
         policy,
         trains,
         vtypes,
+        deadlock_after,
     )

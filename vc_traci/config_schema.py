@@ -112,6 +112,16 @@ KEYS: tuple[Key, ...] = (
     ),
     Key(
         "",
+        "deadlock_after_s",
+        _NUM,
+        "s",
+        600.0,
+        "the run stops as a deadlock when no train on the network has moved more than 0.1 m "
+        "for this long (`run --deadlock-after`)",
+        "> 0, <= 1e9",
+    ),
+    Key(
+        "",
         "station_policy",
         _STR,
         "",

@@ -1,6 +1,10 @@
-"""The columns of the trajectory tables both simulators write (SI units), in one place."""
+"""The columns of the trajectory tables both simulators write (SI units), in one place, and
+how a streamed (``*.partial.csv``) table is read back."""
 
 from __future__ import annotations
+
+import io
+import os
 
 # time [s], train id, position along the route [m], speed [m/s], acceleration [m/s^2],
 # force u and reference u_ref [N], true gap d (4) and safe gap d* (5) [m], what the follower
@@ -55,3 +59,51 @@ def rounded(frame):
         if column in out.columns and out[column].dtype.kind == "f":
             out[column] = out[column].round(decimals) + 0.0
     return out
+
+
+class _WholeLines(io.RawIOBase):
+    """A file read only up to its last newline: a line torn by a killed writer is left out."""
+
+    def __init__(self, path):
+        self._fh = open(path, "rb")  # noqa: SIM115 (closed by close())
+        size = os.fstat(self._fh.fileno()).st_size
+        end, block = size, 1 << 16
+        while end > 0:
+            start = max(end - block, 0)
+            self._fh.seek(start)
+            chunk = self._fh.read(end - start)
+            i = chunk.rfind(b"\n")
+            if i >= 0:
+                end = start + i + 1
+                break
+            end = start
+        self._left = end
+        self._fh.seek(0)
+
+    def readable(self) -> bool:
+        return True
+
+    def readinto(self, buffer) -> int:
+        n = min(len(buffer), self._left)
+        if n <= 0:
+            return 0
+        got = self._fh.readinto(memoryview(buffer)[:n])
+        self._left -= got
+        return got
+
+    def close(self) -> None:
+        self._fh.close()
+        super().close()
+
+
+def read_csv_whole_lines(path, **kwargs):
+    """``pandas.read_csv`` of a CSV that may still be written or whose writer was killed: only
+    its whole lines (up to the last newline) are read, so a torn last line never becomes a
+    row. An empty or header-less file gives an empty frame."""
+    import pandas as pd
+
+    with io.BufferedReader(_WholeLines(path)) as fh:
+        try:
+            return pd.read_csv(fh, **kwargs)
+        except pd.errors.EmptyDataError:
+            return pd.DataFrame()

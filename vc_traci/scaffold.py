@@ -272,6 +272,7 @@ def _render(
             f"trajectory_every_s = {toml_value(max(1.0, step))}", "sampling of trajectory.csv [s]"
         ),
         _line("# end_s = 3600.0", "end of the run [s]; default: the sumocfg's end"),
+        _line("# deadlock_after_s = 600.0", "stop when no train has moved for this long [s]"),
         _line('# station_policy = "convoy"', 'or "sequential": one train per platform'),
         "",
         '[controller]                 # the code\'s defaults, but formulation = "discrete"',

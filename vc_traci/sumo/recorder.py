@@ -8,21 +8,153 @@ trains are measured the same way:
   arrival = first such step, departure = first step moving again;
 - a *pass*: the front crossing ``PASS_BEYOND_M`` past the platform's end (linearly
   interpolated in time) -- the front-to-front point that headways are measured at.
+
+With a :class:`PartialOutputs`, trajectory samples, stops and passes are appended to
+``*.partial.csv`` files during the run (whole lines, flushed to the OS every ``flush_every_s``
+of wall time or ``max_rows`` buffered samples) and the trajectory is not kept in memory.
 """
 
 from __future__ import annotations
+
+import os
+import time
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
 from ..control import train
-from ..outputs import SUMO_TRAJECTORY_COLUMNS
+from ..outputs import SUMO_TRAJECTORY_COLUMNS, read_csv_whole_lines
 from .plugin import INVALID, VirtualCouplingListener
 from .routes import station_arrays
 
 STOPPED_MPS = 0.1
 PASS_BEYOND_M = 1.0
 PLATFORM_TOLERANCE_M = 1.0
+FLUSH_EVERY_S = 2.0  # wall time between appends to the *.partial.csv files
+FLUSH_MAX_ROWS = 200_000  # ... or this many trajectory rows buffered, whichever comes first
+STOP_COLUMNS = ["station", "train", "arrival", "departure"]
+PASS_COLUMNS = ["station", "train", "time"]
+PARTIAL_STOP_COLUMNS = ["station", "train", "convoy", "arrival", "departure", "dwell"]
+HEADWAY_COLUMNS = ["station", "train", "predecessor", "headway_s", "kind"]
+
+
+class CsvStream:
+    """A CSV file written row block by row block: the header at once, then each block as whole
+    lines in one write, flushed to the OS (a killed writer leaves every block before the last
+    whole; :func:`vc_traci.outputs.read_csv_whole_lines` also drops a torn last line)."""
+
+    def __init__(self, path: Path, columns: list[str], tidy=None):
+        self.path, self.columns = Path(path), list(columns)
+        self.tidy = tidy or (lambda frame: frame)
+        self.rows = 0
+        self._fh = open(self.path, "w", encoding="utf-8", newline="")  # noqa: SIM115
+        self._fh.write(pd.DataFrame(columns=self.columns).to_csv(index=False))
+        self._fh.flush()
+
+    def write(self, frame: pd.DataFrame) -> None:
+        if self._fh is None or not len(frame):
+            return
+        self._fh.write(self.tidy(frame[self.columns]).to_csv(index=False, header=False))
+        self._fh.flush()
+        self.rows += len(frame)
+
+    def close(self) -> None:
+        if self._fh is not None:
+            self._fh.close()
+            self._fh = None
+
+
+class PartialOutputs:
+    """The streamed outputs of a run in ``out_dir``: ``trajectory.partial.csv`` (the columns
+    and rounding of trajectory.csv), ``stations.partial.csv`` (every stop as it ends, with its
+    convoy and dwell), ``passes.partial.csv`` and ``headways.partial.csv`` (each pass's
+    headway to the pass before it at its station, as it comes)."""
+
+    NAMES = {
+        "trajectory": "trajectory.partial.csv",
+        "stations": "stations.partial.csv",
+        "passes": "passes.partial.csv",
+        "headways": "headways.partial.csv",
+    }
+
+    def __init__(
+        self,
+        out_dir: Path,
+        convoy_of: dict[str, str],
+        tidy=None,
+        flush_every_s: float = FLUSH_EVERY_S,
+        max_rows: int = FLUSH_MAX_ROWS,
+    ):
+        self.out_dir = Path(out_dir)
+        self.convoy_of = convoy_of
+        self.flush_every_s, self.max_rows = flush_every_s, max_rows
+        self.flushes = 0
+        self.last_flush = time.monotonic()
+        columns = {
+            "trajectory": SUMO_TRAJECTORY_COLUMNS,
+            "stations": PARTIAL_STOP_COLUMNS,
+            "passes": PASS_COLUMNS,
+            "headways": HEADWAY_COLUMNS,
+        }
+        self._last_pass: dict[str, tuple[str, float]] = {}  # station -> (train, time)
+        self.streams = {
+            key: CsvStream(self.out_dir / name, columns[key], tidy)
+            for key, name in self.NAMES.items()
+        }
+
+    def path(self, key: str) -> Path:
+        return self.streams[key].path
+
+    def due(self, buffered_rows: int) -> bool:
+        return (
+            buffered_rows >= self.max_rows
+            or time.monotonic() - self.last_flush >= self.flush_every_s
+        )
+
+    def write(self, trajectory: pd.DataFrame | None, stops: list, passes: list) -> None:
+        if trajectory is not None:
+            self.streams["trajectory"].write(trajectory)
+        if stops:
+            df = pd.DataFrame(stops, columns=STOP_COLUMNS)
+            df["convoy"] = [self.convoy_of.get(t, t) for t in df["train"]]
+            df["dwell"] = df["departure"] - df["arrival"]
+            self.streams["stations"].write(df)
+        if passes:
+            self.streams["passes"].write(pd.DataFrame(passes, columns=PASS_COLUMNS))
+            self.streams["headways"].write(self._headways(passes))
+        self.flushes += 1
+        self.last_flush = time.monotonic()
+
+    def _headways(self, passes: list) -> pd.DataFrame:
+        """Headways of new passes. A pass is recorded at the step its front crossed the line,
+        with a time within that step: every pass of a later block is later, so this is the
+        headway table of all passes (by time instead of grouped by station)."""
+        rows, of = [], self.convoy_of
+        for station, tid, t in sorted(passes, key=lambda p: p[2]):
+            last = self._last_pass.get(station)
+            if last is not None:
+                same = of.get(tid, tid) == of.get(last[0], last[0])
+                rows.append((station, tid, last[0], t - last[1], "within" if same else "between"))
+            self._last_pass[station] = (tid, t)
+        return pd.DataFrame(rows, columns=HEADWAY_COLUMNS)
+
+    def close(self) -> None:
+        for stream in self.streams.values():
+            stream.close()
+
+    def files(self) -> list[str]:
+        return [p.name for p in (s.path for s in self.streams.values()) if p.is_file()]
+
+    def finalize_trajectory(self, final: Path) -> None:
+        """The streamed trajectory becomes ``final`` (one rename: atomic, no copy)."""
+        self.close()
+        os.replace(self.path("trajectory"), final)
+
+    def remove(self) -> None:
+        self.close()
+        for stream in self.streams.values():
+            stream.path.unlink(missing_ok=True)
 
 
 def _valid(values: np.ndarray) -> np.ndarray:
@@ -32,13 +164,25 @@ def _valid(values: np.ndarray) -> np.ndarray:
 
 class RunRecorder:
     """Collects what ``summary.json``, ``stations.csv``, ``headways.csv`` and the trajectory
-    need, reading the state the listener already has (no extra SUMO calls per step)."""
+    need, reading the state the listener already has (no extra SUMO calls per step).
 
-    def __init__(self, listener: VirtualCouplingListener, every_s: float):
+    With ``stream`` (a :class:`PartialOutputs`) the trajectory samples are appended to disk and
+    dropped from memory; stops and passes are appended too and kept (the summary needs them).
+    """
+
+    def __init__(
+        self,
+        listener: VirtualCouplingListener,
+        every_s: float,
+        stream: PartialOutputs | None = None,
+    ):
         self.vc = listener
         self.every_steps = max(int(round(every_s / listener.dt_s)), 1)
         self.step_index = 0
-        self.samples: list[dict] = []
+        self.samples: list[dict] = []  # with a stream: only those not written yet
+        self.stream = stream
+        self._buffered_rows = 0
+        self._stops_written = self._passes_written = 0
         self.stops: list[tuple] = []  # station, train, arrival, departure
         self.passes: list[tuple] = []  # station, train, time
         self.min_margin = np.inf
@@ -105,7 +249,20 @@ class RunRecorder:
             self._stations(t, n)
         if self.step_index % self.every_steps == 0 and n:
             self._sample(t)
+            self._buffered_rows += n
         self.step_index += 1
+        if self.stream is not None and self.stream.due(self._buffered_rows):
+            self.flush()
+
+    def flush(self) -> None:
+        """Append what is not written yet to the stream's files."""
+        if self.stream is None:
+            return
+        stops, passes = self.stops[self._stops_written :], self.passes[self._passes_written :]
+        self.stream.write(self._frame(self.samples) if self.samples else None, stops, passes)
+        self._stops_written += len(stops)
+        self._passes_written += len(passes)
+        self.samples, self._buffered_rows = [], 0
 
     def _count_overlaps(self) -> None:
         """A follower's front inside its predecessor (true gap (4) < 0) is a collision, whether
@@ -192,26 +349,38 @@ class RunRecorder:
         self.samples.append(sample)
 
     def finish(self) -> None:
-        """Close stops still open (trains dwelling when the run ends are left out)."""
+        """Close stops still open (trains dwelling when the run ends are left out); write what
+        the stream has not written yet."""
         if self._version >= 0:
             self._store_state()
+        self.flush()
 
-    def trajectory(self) -> pd.DataFrame:
-        if not self.samples:
+    @staticmethod
+    def _frame(samples: list[dict]) -> pd.DataFrame:
+        if not samples:
             return pd.DataFrame(columns=SUMO_TRAJECTORY_COLUMNS)
         data = {
             col: np.concatenate(
                 [
                     np.asarray(s[col], dtype=object if col in ("train", "edge") else None)
-                    for s in self.samples
+                    for s in samples
                 ]
             )
             for col in SUMO_TRAJECTORY_COLUMNS
         }
         return pd.DataFrame(data, columns=SUMO_TRAJECTORY_COLUMNS)
 
+    def trajectory(self) -> pd.DataFrame:
+        """The trajectory samples; when streamed, read back from the file they went to
+        (``trajectory.csv`` once the run has finished, else the partial file)."""
+        if self.stream is None:
+            return self._frame(self.samples)
+        final = self.stream.out_dir / "trajectory.csv"
+        path = final if final.is_file() else self.stream.path("trajectory")
+        return read_csv_whole_lines(path)
+
     def stop_events(self) -> pd.DataFrame:
-        return pd.DataFrame(self.stops, columns=["station", "train", "arrival", "departure"])
+        return pd.DataFrame(self.stops, columns=STOP_COLUMNS)
 
     def pass_events(self) -> pd.DataFrame:
-        return pd.DataFrame(self.passes, columns=["station", "train", "time"])
+        return pd.DataFrame(self.passes, columns=PASS_COLUMNS)

@@ -1,11 +1,15 @@
 """The ``run`` command: one SUMO simulation of a scenario, with or without virtual coupling.
 
 Writes into the output folder: ``trajectory.csv``, ``stations.csv``, ``headways.csv``, SUMO's own
-outputs under ``sumo/`` and, last, ``summary.json`` (its presence marks a finished run).
+outputs under ``sumo/`` and, last, ``summary.json`` (its presence marks a finished run). During
+the run the tables are streamed to ``*.partial.csv`` files; a run stopped by SIGINT or SIGTERM
+keeps them and writes ``PARTIAL.json`` instead of ``summary.json``.
 """
 
 from __future__ import annotations
 
+import signal
+import threading
 import time
 import xml.etree.ElementTree as ET
 from datetime import datetime
@@ -19,7 +23,8 @@ from ..errors import ConfigError
 from ..outputs import rounded
 from . import connection
 from .plugin import TELEPORT_OPTIONS, VirtualCouplingListener
-from .recorder import RunRecorder
+from .recorder import PartialOutputs, RunRecorder
+from .watch import MotionWatch
 
 GUI_DELAY_MS = 100  # sumo-gui's pause per step, so trains can be followed
 GUI_ZOOM = 3000.0  # sumo-gui zoom [%] on the first convoy: about 400 m of line in view
@@ -102,10 +107,71 @@ def count_collisions(path: Path) -> int:
         return 0
 
 
+ENDINGS = ("no_vehicles", "end_time", "deadlock")  # summary.json's "ended"
+
+
 class RunResult:
     def __init__(self, out_dir: Path, summary: dict, recorder: RunRecorder, figures=()):
         self.out_dir, self.summary, self.recorder = out_dir, summary, recorder
         self.figures = list(figures)
+
+    @property
+    def deadlock_message(self) -> str | None:
+        d = self.summary.get("deadlock")
+        return d["message"] if d else None
+
+
+class RunInterrupted(KeyboardInterrupt):
+    """A run stopped by SIGINT or SIGTERM: its partial result is in ``out_dir``."""
+
+    def __init__(self, out_dir: Path, sim_s: float, signal_name: str):
+        super().__init__(f"{signal_name} at t = {sim_s:.1f} s")
+        self.out_dir, self.sim_s, self.signal_name = out_dir, sim_s, signal_name
+
+    @property
+    def message(self) -> str:
+        return (
+            f"interrupted ({self.signal_name}) at t = {self.sim_s:.1f} s: partial result in "
+            f"{self.out_dir} (PARTIAL.json, *.partial.csv; no summary.json)"
+        )
+
+
+class _StopRequests:
+    """SIGINT and SIGTERM ask the run to stop after the step under way (installed in the main
+    thread only, and not over a signal that is ignored); a second one interrupts at once."""
+
+    SIGNALS = (signal.SIGINT, signal.SIGTERM)
+
+    def __init__(self):
+        self.signal: str | None = None
+        self._saved = {}
+
+    def __enter__(self):
+        if threading.current_thread() is threading.main_thread():
+            for sig in self.SIGNALS:
+                if signal.getsignal(sig) in (signal.SIG_IGN, None):
+                    continue
+                self._saved[sig] = signal.signal(sig, self._handle)
+        return self
+
+    def _handle(self, signum, frame):
+        if self.signal is not None:
+            raise KeyboardInterrupt
+        self.signal = signal.Signals(signum).name
+
+    def __exit__(self, *exc):
+        for sig, handler in self._saved.items():
+            signal.signal(sig, handler)
+        self._saved = {}
+        return False
+
+
+def write_partial(out_dir: Path, reason: str, sim_s: float, stream: PartialOutputs, **extra):
+    """``PARTIAL.json``: this folder holds a run that did not finish, and which files it has."""
+    data = {"partial": True, "reason": reason, "sim_s": sim_s, "files": stream.files()}
+    data["rows"] = {k: s.rows for k, s in stream.streams.items()}
+    data.update(extra)
+    atomic.write_json(out_dir / "PARTIAL.json", data)
 
 
 def provenance(scenario: Scenario, command_line: list[str] | None) -> dict:
@@ -137,6 +203,7 @@ def provenance(scenario: Scenario, command_line: list[str] | None) -> dict:
         "trains": {k: v.as_dict() for k, v in scenario.trains.items()},
         "step_length_s": scenario.step_length_s,
         "end_s": scenario.end_s,
+        "deadlock_after_s": scenario.deadlock_after_s,
     }
 
 
@@ -198,20 +265,72 @@ def run_scenario(
             args += ["--gui-settings-file", str(view)]
         if "--delay" not in (extra_sumo_args or []):
             args += ["--delay", str(GUI_DELAY_MS)]  # about real time at 0.1 s steps
+    (out_dir / "PARTIAL.json").unlink(missing_ok=True)
+    import shutil
+
+    shutil.copyfile(scenario.config_file, out_dir / "vc.toml")  # how it was configured
+    tidy = rounded if round_csv else (lambda frame: frame)
+    convoy_of = scenario.convoy_of
+    with _StopRequests() as stop:
+        result = _simulate(scenario, out_dir, args, vc, gui, progress, stop, tidy, convoy_of)
+        listener, recorder, stream, watch, ended, sim_s, wall_s = result
+        if ended == "interrupted":
+            stream.close()
+            write_partial(
+                out_dir,
+                "interrupted",
+                sim_s,
+                stream,
+                signal=stop.signal,
+                scenario=str(scenario.folder),
+                command_line=command_line,
+            )
+            raise RunInterrupted(out_dir, sim_s, stop.signal)
+        return _finish(
+            scenario,
+            out_dir,
+            vc,
+            plots,
+            command_line,
+            warmup_s,
+            tidy,
+            listener,
+            recorder,
+            stream,
+            ended,
+            watch,
+            sim_s,
+            wall_s,
+        )
+
+
+def _simulate(scenario, out_dir, args, vc, gui, progress, stop, tidy, convoy_of):
+    """The simulation loop, until no vehicle is expected, the end time, a deadlock or a stop
+    request; its outputs streamed to the partial files."""
+    stream = ended = None
     with connection.console_silenced(not gui) as console:
         api = connection.start(args, gui)
         wall0 = time.perf_counter()
         listener_id = None
+        sim_s = 0.0
         try:
             listener = VirtualCouplingListener(api, scenario, control=vc, colour_convoys=gui)
             listener_id = api.addStepListener(listener)
-            recorder = RunRecorder(listener, scenario.trajectory_every_s)
+            stream = PartialOutputs(out_dir, convoy_of, tidy)
+            recorder = RunRecorder(listener, scenario.trajectory_every_s, stream)
+            watch = MotionWatch(listener, scenario, scenario.deadlock_after_s)
             end = scenario.end_s if scenario.end_s is not None else api.simulation.getEndTime()
             bar = _progress(expected_end_s(scenario, api), progress, console) if progress else None
             last = 0.0
             follow = scenario.convoys[0][0] if gui and scenario.convoys else None
-            while api.simulation.getMinExpectedNumber() > 0:
-                if end and end > 0 and api.simulation.getTime() >= end - 1e-9:
+            while ended is None:
+                if stop.signal is not None:
+                    ended = "interrupted"
+                elif api.simulation.getMinExpectedNumber() <= 0:
+                    ended = "no_vehicles"
+                elif end and end > 0 and api.simulation.getTime() >= end - 1e-9:
+                    ended = "end_time"
+                if ended is not None:
                     break
                 api.simulationStep()
                 if follow is not None and follow in listener.row_of:
@@ -220,6 +339,8 @@ def run_scenario(
                     api.gui.setZoom("View #0", GUI_ZOOM)
                     follow = None
                 recorder.update()
+                if watch.update():
+                    ended = "deadlock"
                 now = listener.time_s
                 if bar is not None and now - last >= 10.0:
                     bar.update(now - last)
@@ -230,10 +351,22 @@ def run_scenario(
                 bar.update(max(sim_s - last, 0.0))
                 bar.close()
             recorder.finish()
-        except connection.sumo_errors(api) as err:
-            raise connection.SumoError(
-                f"SUMO stopped: {str(err).strip() or type(err).__name__}"
-            ) from None
+        except BaseException as err:
+            if stream is not None:
+                stream.close()  # what was flushed stays readable
+                interrupted = isinstance(err, KeyboardInterrupt)
+                extra = {"signal": stop.signal or "SIGINT"} if interrupted else {"error": str(err)}
+                t = listener.time_s
+                write_partial(
+                    out_dir, "interrupted" if interrupted else "error", t, stream, **extra
+                )
+                if interrupted:
+                    raise RunInterrupted(out_dir, t, extra["signal"]) from None
+            if isinstance(err, connection.sumo_errors(api)):
+                raise connection.SumoError(
+                    f"SUMO stopped: {str(err).strip() or type(err).__name__}"
+                ) from None
+            raise
         finally:
             # libsumo keeps step listeners across simulations of one process: remove ours.
             if listener_id is not None:
@@ -243,7 +376,27 @@ def run_scenario(
             except connection.sumo_errors(api):
                 pass
     wall_s = time.perf_counter() - wall0
+    return listener, recorder, stream, watch, ended, sim_s, wall_s
 
+
+def _finish(
+    scenario,
+    out_dir,
+    vc,
+    plots,
+    command_line,
+    warmup_s,
+    tidy,
+    listener,
+    recorder,
+    stream,
+    ended,
+    watch,
+    sim_s,
+    wall_s,
+) -> RunResult:
+    """The final outputs of a run that ended (no vehicles left, end time or deadlock)."""
+    sumo_dir = out_dir / "sumo"
     warnings, emergency_warnings = count_warnings(sumo_dir / "sumo.log")
     convoy_of = scenario.convoy_of
     stops = metrics.station_table(recorder.stop_events(), convoy_of)
@@ -280,19 +433,21 @@ def run_scenario(
         "sumo_emergency_braking_warnings": emergency_warnings,
         "wall_s": wall_s,
         "sim_s": sim_s,
+        "ended": ended,
+        "deadlock": None
+        if ended != "deadlock"
+        else {"message": watch.message, "after_s": scenario.deadlock_after_s, **watch.details},
         "realtime_factor": sim_s / wall_s if wall_s > 0 else None,
         "step_length_s": scenario.step_length_s,
         "station_policy": scenario.station_policy,
         "provenance": provenance(scenario, command_line),
     }
-    import shutil
-
-    shutil.copyfile(scenario.config_file, out_dir / "vc.toml")  # how it was configured
-    tidy = rounded if round_csv else (lambda frame: frame)
-    atomic.write_csv(out_dir / "trajectory.csv", tidy(recorder.trajectory()))
+    # The streamed trajectory is the final one (same rows, columns and rounding): renamed.
+    stream.finalize_trajectory(out_dir / "trajectory.csv")
     atomic.write_csv(out_dir / "stations.csv", tidy(stops))
     atomic.write_csv(out_dir / "headways.csv", tidy(headways))
     atomic.write_csv(out_dir / "passes.csv", tidy(passes))
+    stream.remove()
     figures = []
     if plots:
         from analysis import run_plots
