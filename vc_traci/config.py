@@ -142,6 +142,7 @@ class Scenario:
     trains: dict[str, TrainParams] = field(default_factory=dict)  # per vType overrides
     vtypes: dict[str, VTypeInfo] = field(default_factory=dict, repr=False)
     coupling: CouplingParams = field(default_factory=CouplingParams)
+    deadlock_after_s: float = 600.0  # no train moved for this long: the run stops (deadlock)
 
     def train_for(self, vtype: str) -> TrainParams:
         """The physics of a vType's trains: ``[trains.<vType>]``, else ``[train]``."""
@@ -963,6 +964,14 @@ def load_scenario(path: str | Path) -> Scenario:
     )
     if every < step - 1e-12:
         raise ConfigError("trajectory_every_s", f"must be >= step_length_s = {step}", src)
+    deadlock_after = checks.number(
+        data.get("deadlock_after_s", config_schema.default("", "deadlock_after_s")),
+        "deadlock_after_s",
+        src,
+        lo=0.0,
+        lo_open=True,
+        hi=checks.MAX_TIME_S,
+    )
 
     policy = checks.string(
         data.get("station_policy", config_schema.default("", "station_policy")),
@@ -1029,4 +1038,5 @@ def load_scenario(path: str | Path) -> Scenario:
         trains,
         vtypes,
         coupling,
+        deadlock_after,
     )
