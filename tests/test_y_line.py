@@ -66,12 +66,18 @@ def y_copy(tmp_path):
 
 @pytest.mark.parametrize("vc", [False, True])
 def test_y_line_short_run_has_no_collision(y_copy, tmp_path, vc):
-    """The first 900 s: the A00/A01 pair and B00 cross J1 and reach the split at J2."""
+    """The first 900 s: the A00/A01 pair and B00 cross J1 and reach the split at J2; with VC
+    the B trains couple behind A trains on the trunk (dynamic coupling) and B00, bound for D
+    behind A01 bound for C, is released before J2."""
     s = run_child(y_copy, tmp_path / "out", vc, 900.0)
     assert s["collisions"] == 0
-    assert s["followers"] == (6 if vc else 0)
     if vc:
-        assert s["min_rbd_margin_m"] >= -0.01
+        assert s["min_rbd_margin_m"] >= -0.01 and s["max_follower_overspeed_mps"] <= 1e-9
+        assert s["couplings"] >= 3 and s["decouplings"] >= 1
+        assert s["followers"] == 6 + s["couplings"]  # the static pairs and the coupled trains
+        assert s["sumo_emergency_braking_warnings"] == 0
+    else:
+        assert s["followers"] == 0
     stations = {x["station"] for x in s["stations"]}
     assert {"A1", "B1", "T1", "T4", "C1"} <= stations
     log = (tmp_path / "out" / "sumo" / "sumo.log").read_text()
