@@ -67,6 +67,7 @@ LEADER_LOOKAHEAD_M = 500.0  # how far ahead a follower looks for trains that are
 COUPLING_COLUMNS = ["time", "event", "follower", "predecessor", "edge", "position", "reason"]
 COUPLING_MARGIN_M = 1.0  # a train couples only when its gap exceeds the RBD (5) by this
 RELEASE_MARGIN_M = 30.0  # a diverging follower is released this much before it must brake
+LEFT_ELSEWHERE_M = 50.0  # a predecessor leaving farther than this before its follower's end
 OPENING_ZONE_M = 1500.0  # before a release the follower opens the gap to SUMO's own following
 SUMO_RAIL_FOLLOW_MARGIN_M = 50.0  # MSCFModel_Rail::followSpeed: margin behind a train >= 30 km/h
 SPEED_MODE_SUMO = 31  # SUMO's default: safe speed, limits, right of way, signals
@@ -139,6 +140,7 @@ class VirtualCouplingListener(StepListener):
             self._c.VAR_ROAD_ID,
             self._c.VAR_LANEPOSITION,
             self._c.VAR_ROUTE_ID,
+            self._c.VAR_ROUTE_INDEX,
         ]
         if control:
             _check_no_teleports(api, str(scenario.sumocfg))
@@ -165,11 +167,13 @@ class VirtualCouplingListener(StepListener):
         self.stop_plan: dict[str, list[tuple[float, float]]] = {}
         self.stop_ids: dict[str, list[tuple[str, float]]] = {}  # (station, dwell) still ahead
         self.route_id_of: dict[str, str] = {}
+        self.route_index_of: dict[str, int] = {}  # a rerouter may keep the id: the index drops
         # Couplings and decouplings: (time [s], event, follower, predecessor, edge, position [m]).
         self.coupling_events: list[tuple] = []
         self._signal_states: dict[str, str] = {}
         self._subscribed_signals: set[str] = set()
         self._offsets_dirty = True
+        self._to_release: set[str] = set()  # followers whose predecessor left elsewhere
         self._dynamic = control and scenario.coupling.mode == "dynamic"
         self._next_coupling_check = 0.0
         self.p_offset = np.zeros(0)  # predecessor position in its follower's route frame - own
@@ -200,6 +204,7 @@ class VirtualCouplingListener(StepListener):
         self.ids.append(vid)
         self.route_info[vid] = self.geometry.route(tuple(api.vehicle.getRoute(vid)))
         self.route_id_of[vid] = api.vehicle.getRouteID(vid)
+        self.route_index_of[vid] = api.vehicle.getRouteIndex(vid)
         # Route coordinate at departure (the odometer starts at 0 there): the start of the
         # departure edge along the route (departEdge may be a later one) + the lane position.
         index = api.vehicle.getRouteIndex(vid)
@@ -681,6 +686,15 @@ class VirtualCouplingListener(StepListener):
                 if row is not None and row < len(self.position):
                     state = (self.position[row], self.speed[row], self.time_s - self.dt_s)
                     self.gone[vid] = tuple(float(x) for x in state)
+                # A follower runs out behind a predecessor that left where its own route ends;
+                # one whose route goes on (another lap, another exit) is released: SUMO drives
+                # it from here.
+                for j, f in enumerate(self.followers):
+                    if self.predecessor_of.get(f) != vid or f in arrived or row is None:
+                        continue
+                    left_at = self.position[row] + self.p_offset[j]  # in the follower's frame
+                    if self.route_info[f]["end"] - left_at > LEFT_ELSEWHERE_M:
+                        self._to_release.add(f)
             self.ids = [v for v in self.ids if v not in arrived]
             self.handed_over -= arrived
         for vid in departed:
@@ -704,8 +718,15 @@ class VirtualCouplingListener(StepListener):
         if invalid.any():
             speed[invalid] = distance[invalid] = accel[invalid] = np.nan
         self.speed, self.position, self.accel = speed, self.base + distance, accel
-        rid = c.VAR_ROUTE_ID
-        changed = [v for v, r in zip(self.ids, rows, strict=True) if r[rid] != self.route_id_of[v]]
+        rid, rix = c.VAR_ROUTE_ID, c.VAR_ROUTE_INDEX
+        index_of = self.route_index_of
+        changed = [
+            v
+            for v, r in zip(self.ids, rows, strict=True)
+            if r[rid] != self.route_id_of[v] or r[rix] < index_of[v]
+        ]
+        for v, r in zip(self.ids, rows, strict=True):
+            index_of[v] = r[rix]
         if changed:
             self._on_rerouted(changed)
 
@@ -718,6 +739,7 @@ class VirtualCouplingListener(StepListener):
             i = self.row_of[v]
             r = self.results[i]
             if r[c.VAR_ROAD_ID].startswith(":") or not np.isfinite(self.position[i]):
+                self.route_index_of[v] = 1 << 30  # seen again next step
                 continue  # inside a junction: take the new route when on an edge again
             new = self.geometry.route(tuple(api.vehicle.getRoute(v)))
             index = api.vehicle.getRouteIndex(v)
@@ -772,6 +794,9 @@ class VirtualCouplingListener(StepListener):
         if not (self.control and self.followers):
             self.last_output = None
             return True
+        for f in sorted(self._to_release & self.handed_over):
+            self._release(f, "predecessor left the network elsewhere")
+        self._to_release.clear()
         # Paths before control: a release rebuilds the arrays, so look again (each pass
         # releases at least one follower or ends).
         for _ in range(len(self.followers) + 1):
