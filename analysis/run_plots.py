@@ -179,6 +179,89 @@ def plot_station_throughput(
     return _save(fig, path or run_dir / "throughput.png")
 
 
+def _lane_shapes(net_file: Path) -> dict[str, tuple[np.ndarray, float]]:
+    """Lane 0 of every edge (and internal edge): its shape [m] and SUMO length [m]."""
+    import xml.etree.ElementTree as ET
+
+    out = {}
+    for edge in ET.parse(net_file).getroot().iter("edge"):
+        lane = edge.find("lane")
+        if lane is None or not lane.get("shape"):
+            continue
+        pts = np.array([[float(v) for v in p.split(",")[:2]] for p in lane.get("shape").split()])
+        out[edge.get("id")] = (pts, float(lane.get("length", "0")))
+    return out
+
+
+def _x_on_lane(shape: np.ndarray, length: float, pos: float) -> float:
+    """The x coordinate [m] at lane position ``pos`` (SUMO scales a lane's position to its
+    shape when the lane's length differs from the shape's)."""
+    seg = np.hypot(*np.diff(shape, axis=0).T)
+    total = seg.sum()
+    s = pos * (total / length) if length > 0 else pos
+    cum = np.concatenate([[0.0], np.cumsum(seg)])
+    return float(np.interp(min(max(s, 0.0), total), cum, shape[:, 0]))
+
+
+def plot_coupling_graph(run_dir: Path, path: Path | None = None) -> Path | None:
+    """For runs with couplings (``couplings.csv``): every train's x coordinate on the network
+    [km] against time [min], coloured by the edge it started on (its branch), couplings as
+    green and decouplings as red triangles: convoys forming where branches merge and splitting
+    before they part. On a line laid out along x (metro_line, y_line) x is the chainage."""
+    events_file = run_dir / "couplings.csv"
+    if not events_file.is_file():
+        return None
+    events = pd.read_csv(events_file)
+    if events.empty:
+        return None
+    traj, partial = _read_trajectory(run_dir, ["time", "train", "edge", "lane_pos"])
+    summary = _summary(run_dir)
+    from vc_traci.config import find_scenario, read_sumocfg
+
+    try:
+        folder = find_scenario(summary["scenario"])
+        cfg = next(Path(folder).glob("*.sumocfg"))
+        net = read_sumocfg(cfg, str(cfg))["net-file"][0]
+    except (KeyError, StopIteration, OSError, ValueError):
+        return None
+    shapes = _lane_shapes(net)
+    traj = traj[traj["edge"].isin(shapes.keys())].copy()
+    traj["x"] = [
+        _x_on_lane(*shapes[e], p) for e, p in zip(traj["edge"], traj["lane_pos"], strict=True)
+    ]
+    first_edge = traj.groupby("train", sort=False)["edge"].first()
+    branches = list(dict.fromkeys(first_edge))
+    hues = plt.cm.tab10.colors
+    colour = {b: hues[(2 * k) % len(hues)] for k, b in enumerate(branches)}  # far apart
+    fig, ax = plt.subplots(figsize=(11, 6.5))
+    labelled = set()
+    for train, g in traj.groupby("train", sort=False):
+        b = first_edge[train]
+        label = None if b in labelled else f"from {b}"
+        labelled.add(b)
+        ax.plot(g["time"] / 60.0, g["x"] / 1000.0, lw=0.7, color=colour[b], label=label)
+    by_train = {t: g for t, g in traj.groupby("train")}
+    for kind, marker, c in (("coupling", "^", "tab:green"), ("decoupling", "v", "tab:red")):
+        e = events[events["event"] == kind]
+        xs, ts = [], []
+        for r in e.itertuples():
+            g = by_train.get(r.follower)
+            if g is None or g.empty:
+                continue
+            k = int(np.argmin(np.abs(g["time"].to_numpy() - r.time)))
+            ts.append(r.time / 60.0)
+            xs.append(g["x"].iloc[k] / 1000.0)
+        ax.scatter(ts, xs, marker=marker, s=36, color=c, zorder=3, label=f"{kind} ({len(ts)})")
+    ax.set(
+        xlabel="time [min]",
+        ylabel="x on the network [km]",
+        title=f"Convoys forming and splitting ({run_dir.name}){partial}",
+    )
+    ax.grid(alpha=0.2)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    return _save(fig, path or run_dir / "coupling_graph.png")
+
+
 def plot_run(run_dir: str | Path, summary: dict | None = None) -> list[Path]:
     """All figures of a run folder (``summary``: its summary.json, if not written yet);
     returns the paths written. A folder of an interrupted or killed run (its
@@ -189,5 +272,6 @@ def plot_run(run_dir: str | Path, summary: dict | None = None) -> list[Path]:
         plot_train_graph(run_dir, title=f"({run_dir.name})", summary=summary),
         plot_rbd_margin(run_dir),
         plot_station_throughput(run_dir, summary=summary),
+        plot_coupling_graph(run_dir),
     ]
     return [p for p in made if p is not None]
