@@ -42,31 +42,39 @@ explicit = [["t.0", "t.1", "t.2"]]
 """
 
 
-@pytest.fixture(scope="session")
-def straight_scenario(tmp_path_factory) -> Path:
-    """A 6 km straight track with a 3-train convoy, its net built by the wheel's netconvert."""
+def build_net(folder: Path, name: str, nodes_xml: str, edges_xml: str, *options: str) -> Path:
+    """Write ``name``.nod/.edg.xml in ``folder`` and build ``name``.net.xml with the wheel's
+    netconvert (SUMO_HOME from the wheel); returns the net file."""
     import sumolib
 
     from vc_traci.sumo.connection import ensure_sumo_home
 
     ensure_sumo_home()
-    d = tmp_path_factory.mktemp("straight")
-    (d / "straight.nod.xml").write_text(STRAIGHT_NODES)
-    (d / "straight.edg.xml").write_text(STRAIGHT_EDGES)
+    (folder / f"{name}.nod.xml").write_text(nodes_xml)
+    (folder / f"{name}.edg.xml").write_text(edges_xml)
     subprocess.run(
         [
             sumolib.checkBinary("netconvert"),
             "-n",
-            "straight.nod.xml",
+            f"{name}.nod.xml",
             "-e",
-            "straight.edg.xml",
+            f"{name}.edg.xml",
             "-o",
-            "straight.net.xml",
+            f"{name}.net.xml",
+            *options,
         ],
-        cwd=d,
+        cwd=folder,
         check=True,
         capture_output=True,
     )
+    return folder / f"{name}.net.xml"
+
+
+@pytest.fixture(scope="session")
+def straight_scenario(tmp_path_factory) -> Path:
+    """A 6 km straight track with a 3-train convoy, its net built by the wheel's netconvert."""
+    d = tmp_path_factory.mktemp("straight")
+    build_net(d, "straight", STRAIGHT_NODES, STRAIGHT_EDGES)
     (d / "straight.rou.xml").write_text(STRAIGHT_ROUTES)
     (d / "straight.sumocfg").write_text(STRAIGHT_CFG)
     (d / "vc.toml").write_text(STRAIGHT_VC)

@@ -2,10 +2,10 @@
 followers entering ahead of their predecessor (found by an adversarial run, issue 8)."""
 
 import json
-import subprocess
 
 import pandas as pd
 import pytest
+from conftest import build_net
 
 from vc_traci.cli import main
 
@@ -26,38 +26,19 @@ explicit = [["c0.0", "c0.1", "c0.2"]]
 def _corner(tmp_path, vehicles: str, end: float = 400.0):
     """Three 2 km edges with two 90-degree corners: netconvert gives the junctions' internal
     lanes a limit of about 4.4 m/s, far below the edges' 22.22 m/s."""
-    import sumolib
-
-    from vc_traci.sumo.connection import ensure_sumo_home
-
-    ensure_sumo_home()
     d = tmp_path / "corner"
     d.mkdir()
-    (d / "n.nod.xml").write_text(
+    build_net(
+        d,
+        "n",
         '<nodes><node id="A" x="0" y="0"/><node id="B" x="2000" y="0" radius="60"/>'
-        '<node id="C" x="2000" y="2000" radius="30"/><node id="D" x="0" y="2000"/></nodes>'
-    )
-    (d / "n.edg.xml").write_text(
+        '<node id="C" x="2000" y="2000" radius="30"/><node id="D" x="0" y="2000"/></nodes>',
         "<edges>"
         + "".join(
             f'<edge id="e{i}" from="{a}" to="{b}" numLanes="1" speed="22.22" allow="subway"/>'
             for i, (a, b) in enumerate(["AB", "BC", "CD"], start=1)
         )
-        + "</edges>"
-    )
-    subprocess.run(
-        [
-            sumolib.checkBinary("netconvert"),
-            "-n",
-            "n.nod.xml",
-            "-e",
-            "n.edg.xml",
-            "-o",
-            "n.net.xml",
-        ],
-        cwd=d,
-        check=True,
-        capture_output=True,
+        + "</edges>",
     )
     (d / "s.rou.xml").write_text(
         f'<routes>{VTYPE}<route id="r" edges="e1 e2 e3"/>{vehicles}</routes>'

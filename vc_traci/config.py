@@ -954,24 +954,15 @@ def load_scenario(path: str | Path) -> Scenario:
             f"{checks.MAX_STEPS:.0e}",
             src,
         )
-    every = checks.number(
-        data.get("trajectory_every_s", config_schema.default("", "trajectory_every_s")),
-        "trajectory_every_s",
-        src,
-        lo=0.0,
-        lo_open=True,
-        hi=checks.MAX_TIME_S,
-    )
+    def positive_time(name: str) -> float:
+        """A top-level time > 0 and <= MAX_TIME_S [s], or the schema's default."""
+        value = data.get(name, config_schema.default("", name))
+        return checks.number(value, name, src, lo=0.0, lo_open=True, hi=checks.MAX_TIME_S)
+
+    every = positive_time("trajectory_every_s")
     if every < step - 1e-12:
         raise ConfigError("trajectory_every_s", f"must be >= step_length_s = {step}", src)
-    deadlock_after = checks.number(
-        data.get("deadlock_after_s", config_schema.default("", "deadlock_after_s")),
-        "deadlock_after_s",
-        src,
-        lo=0.0,
-        lo_open=True,
-        hi=checks.MAX_TIME_S,
-    )
+    deadlock_after = positive_time("deadlock_after_s")
 
     policy = checks.string(
         data.get("station_policy", config_schema.default("", "station_policy")),
