@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import copy
 import json
+import math
 import shutil
 import sys
 import xml.etree.ElementTree as ET
@@ -97,7 +98,7 @@ def write_saturated_scenario(
         raise ConfigError("convoy_size", f"must be >= 1, got {size}")
     if platforms not in PLATFORM_RULES + (None,):
         raise ConfigError("platforms", f"must be one of {PLATFORM_RULES}, got {platforms!r}")
-    lead_pos = float(template[0].get("departPos", "0"))
+    lead_pos = _lead_depart_pos(template[0], files)
     d0_m = float((controller_overrides or {}).get("d0_m", scenario.controller.d0_m))
     # Front positions of a convoy standing d0 apart, each train with its own vType's length.
     lengths = [
@@ -279,6 +280,53 @@ def extend_origin(
         _shift_depart_positions(out_dir / "saturated.rou.xml", shifts["edge_shift_m"], edges)
         return shift
     return 0.0
+
+
+def _lead_depart_pos(leader: ET.Element, files: dict) -> float:
+    """The convoy leader's departPos [m from the first edge's start]: every saturated train
+    starts there (or behind it). SUMO counts a negative departPos from the lane's end; a
+    keyword (``base``, ``free``, ``last``, ...) gives no position to queue a convoy behind."""
+    text = leader.get("departPos", "0")
+    where = ",".join(str(p) for p in files["route-files"])
+    try:
+        pos = float(text)
+    except ValueError:
+        pos = float("nan")
+    if not math.isfinite(pos):
+        raise ConfigError(
+            f"vehicle[{leader.get('id')!r}].departPos",
+            f"a saturated run queues its trains behind the first convoy leader's departPos, "
+            f"which must be a number of metres, got {text!r}",
+            where,
+        )
+    if pos >= 0:
+        return pos
+    edges = _route_edges(_routes_root(files), leader)
+    lane = f"{edges[0]}_0" if edges else ""
+    length = _lane_lengths(files["net-file"][0]).get(lane)
+    if length is None:
+        raise ConfigError(
+            f"vehicle[{leader.get('id')!r}].departPos",
+            f"no lane {lane!r} in the net to count departPos {text} from",
+            where,
+        )
+    return max(0.0, length + pos)
+
+
+def _routes_root(files: dict) -> ET.Element:
+    root = ET.Element("routes")
+    for p in files["route-files"]:
+        root.extend(list(ET.parse(p).getroot()))
+    return root
+
+
+def _lane_lengths(net_file: Path) -> dict[str, float]:
+    import gzip
+
+    opener = gzip.open if str(net_file).endswith(".gz") else open
+    with opener(net_file, "rb") as fh:
+        root = ET.parse(fh).getroot()
+    return {lane.get("id"): float(lane.get("length")) for lane in root.iter("lane")}
 
 
 def _route_edges(routes: ET.Element, vehicle: ET.Element) -> list[str]:

@@ -373,8 +373,8 @@ def read_line(folder: str | Path) -> Line:
                 eid = lane.rsplit("_", 1)[0]
                 if eid in starts:
                     stops[st.get("id")] = (
-                        starts[eid] + float(st.get("startPos", 0.0)),
-                        starts[eid] + float(st.get("endPos")),
+                        starts[eid] + _lane_pos(st.get("startPos"), 0.0, net.lanes[lane][0]),
+                        starts[eid] + _lane_pos(st.get("endPos"), None, net.lanes[lane][0]),
                     )
     dwell = {}
     for stop in first.iter("stop"):
@@ -404,6 +404,15 @@ def read_line(folder: str | Path) -> Line:
         convoy_size=size,
         followers={"params": tp, "controller": scenario.controller},
     )
+
+
+def _lane_pos(text: str | None, default: float | None, lane_length: float) -> float:
+    """A stopping place's position on its lane as SUMO reads it: missing is ``default`` (the
+    lane's end for endPos), a negative one counts from the lane's end."""
+    if text is None:
+        return lane_length if default is None else default
+    pos = float(text)
+    return lane_length + pos if pos < 0 else pos
 
 
 def platform_capacity(start: float, end: float, length: float, min_gap: float) -> int:

@@ -1,0 +1,68 @@
+"""Saturated scenarios and the theory on inputs SUMO accepts but metro_line does not use:
+keyword and negative departPos, trainStops without endPos."""
+
+import re
+import shutil
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import pytest
+
+from vc_traci.config import load_scenario
+from vc_traci.errors import ConfigError
+from vc_traci.studies import theory
+from vc_traci.studies.capacity import write_saturated_scenario
+
+METRO = Path(__file__).resolve().parents[1] / "sumo_scenarios" / "metro_line"
+
+
+@pytest.fixture
+def metro(tmp_path):
+    d = tmp_path / "metro"
+    shutil.copytree(METRO, d)
+    return d
+
+
+def _edit(path, pattern, repl):
+    text = path.read_text()
+    new = re.sub(pattern, repl, text, count=1)
+    assert new != text
+    path.write_text(new)
+
+
+def _depart_pos(folder):
+    root = ET.parse(folder / "saturated.rou.xml").getroot()
+    return [float(v.get("departPos")) for v in root.iter("vehicle")]
+
+
+def test_keyword_depart_pos_of_the_leader_is_a_one_line_error(metro, tmp_path):
+    _edit(metro / "metro.rou.xml", r'(id="c00\.0"[^>]*)departPos="440"', r'\1departPos="base"')
+    scenario = load_scenario(metro)  # SUMO's keywords load unchecked
+    with pytest.raises(ConfigError, match=r"vehicle\['c00.0'\]\.departPos: .*'base'"):
+        write_saturated_scenario(scenario, tmp_path / "out", "fixed_block", 2)
+
+
+@pytest.mark.parametrize("mode", ["fixed_block", "virtual_coupling"])
+def test_negative_depart_pos_counts_from_the_lane_end(metro, tmp_path, mode):
+    # e00_S01 is 455 m long: -15 is the shipped departPos 440.
+    _edit(metro / "metro.rou.xml", r'(id="c00\.0"[^>]*)departPos="440"', r'\1departPos="-15"')
+    scenario = load_scenario(metro)
+    folder = write_saturated_scenario(scenario, tmp_path / mode, mode, 2, platforms="as_is")
+    pos = _depart_pos(folder)
+    if mode == "fixed_block":
+        assert pos == pytest.approx([440.0] * 6)
+    else:
+        assert pos == pytest.approx([440.0, 330.0, 220.0] * 2)
+
+
+def test_theory_reads_a_trainstop_without_end_pos_as_ending_at_the_lane_end(metro, tmp_path):
+    # S12's lane e35_S12 is 360 m long; SUMO's default endPos is the lane's end.
+    _edit(metro / "metro.add.xml", r'(id="S12"[^>]*) endPos="345"', r"\1")
+    folder = write_saturated_scenario(
+        load_scenario(metro), tmp_path / "out", "fixed_block", 2, platforms="as_is"
+    )
+    line = theory.read_line(folder)
+    s12 = next(st for st in line.stations if st.id == "S12")
+    s11 = next(st for st in line.stations if st.id == "S11")
+    assert s12.end - s12.start == pytest.approx(360.0 - 5.0)
+    assert s11.end - s11.start == pytest.approx(340.0)
