@@ -51,7 +51,7 @@ def plot_train_graph(
     traj_file = run_dir / "trajectory.csv"
     if not traj_file.is_file():
         return None
-    traj = pd.read_csv(traj_file, usecols=["time", "train", "position"])
+    traj = pd.read_csv(traj_file, usecols=["time", "train", "position"], dtype={"train": str})
     summary = summary if summary is not None else _summary(run_dir)
     convoy_of = _convoy_of(summary)
     traj["convoy"] = [convoy_of.get(t, t) for t in traj["train"]]

@@ -66,3 +66,29 @@ def test_theory_reads_a_trainstop_without_end_pos_as_ending_at_the_lane_end(metr
     s11 = next(st for st in line.stations if st.id == "S11")
     assert s12.end - s12.start == pytest.approx(360.0 - 5.0)
     assert s11.end - s11.start == pytest.approx(340.0)
+
+
+def test_measure_keeps_numeric_station_and_train_ids_as_strings(tmp_path):
+    # SUMO ids such as "1" or "01" are strings; read back from passes.csv they must still
+    # match the summary's stations and convoys.
+    import json
+
+    from vc_traci.studies.compare import measure
+
+    trains = [str(i) for i in range(1, 25)]
+    convoys = {f"c{k}": trains[3 * k : 3 * k + 3] for k in range(8)}
+    rows = ["station,train,time"]
+    for j, station in enumerate(["01", "2"]):
+        for i, t in enumerate(trains):
+            rows.append(f"{station},{t},{100.0 * j + 60.0 * (i // 3) + 8.0 * (i % 3)}")
+    (tmp_path / "passes.csv").write_text("\n".join(rows) + "\n")
+    summary = {
+        "convoys": convoys,
+        "stations": [{"station": "01", "position_m": 0.0}, {"station": "2", "position_m": 1.0}],
+    }
+    (tmp_path / "summary.json").write_text(json.dumps(summary))
+    stations, cap, _, _ = measure(tmp_path, "virtual_coupling", 10, warmup_s=0.0)
+    assert [st["station"] for st in stations] == ["01", "2"]
+    assert [st["passes"] for st in stations] == [21, 21]
+    assert cap["trains_per_h"] == pytest.approx(3 * 60.0)
+    assert cap["convoys_per_h"] == pytest.approx(60.0)

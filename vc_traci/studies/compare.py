@@ -94,12 +94,11 @@ def measure(run_dir: Path, mode: str, min_passes: int, warmup_s: float | None = 
     ``(stations, capacity, warmup_s)`` (:func:`analysis.metrics.station_summary`,
     :func:`analysis.metrics.line_capacity`).
     """
-    import pandas as pd
 
     from analysis import metrics
 
     summary = json.loads((run_dir / "summary.json").read_text())
-    passes = pd.read_csv(run_dir / "passes.csv")
+    passes = read_passes(run_dir / "passes.csv")
     convoy_of = (
         {t: name for name, c in summary["convoys"].items() for t in c}
         if mode == "virtual_coupling"
@@ -120,6 +119,14 @@ def measure(run_dir: Path, mode: str, min_passes: int, warmup_s: float | None = 
     for st in stations:
         st["position_m"] = positions.get(st["station"])
     return stations, metrics.line_capacity(stations), warm, summary
+
+
+def read_passes(path: Path):
+    """A ``passes.csv``; station and train ids stay strings (ids such as ``1`` or ``01``
+    would otherwise be read as numbers and match no station or convoy)."""
+    import pandas as pd
+
+    return pd.read_csv(path, dtype={"station": str, "train": str})
 
 
 def _initial_convoys(size: int, min_passes: int) -> int:
@@ -145,11 +152,10 @@ def demand_for(passes_csv: Path, warmup_s: float, min_passes: int, size: int) ->
     warm-up do so whatever follows them (extrapolated at the station's rate where the run
     ran out of trains before the warm-up), and two more convoys cover the cut to whole
     cycles."""
-    import pandas as pd
 
     from analysis import metrics
 
-    passes = pd.read_csv(passes_csv)
+    passes = read_passes(passes_csv)
     need = 0.0
     for _, g in passes.groupby("station"):
         t = g["time"].to_numpy()
