@@ -92,3 +92,49 @@ def test_measure_keeps_numeric_station_and_train_ids_as_strings(tmp_path):
     assert [st["passes"] for st in stations] == [21, 21]
     assert cap["trains_per_h"] == pytest.approx(3 * 60.0)
     assert cap["convoys_per_h"] == pytest.approx(60.0)
+
+
+def test_a_killed_compare_leaves_no_run_child_behind(tmp_path):
+    # compare runs every mode in a child interpreter (run_in_child); SIGKILL of compare
+    # must not leave that child simulating (and writing into --out) on its own.
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    import psutil
+
+    folder = write_saturated_scenario(
+        load_scenario(METRO), tmp_path / "scenario", "fixed_block", 40, duration_s=20000.0
+    )
+    code = (
+        "import sys; from vc_traci.studies.capacity import run_in_child; "
+        "run_in_child(sys.argv[1], sys.argv[2], 'fixed_block')"
+    )
+    parent = subprocess.Popen([sys.executable, "-c", code, str(folder), str(tmp_path / "run")])
+    try:
+        deadline = time.monotonic() + 20
+        children = []
+        while not children and time.monotonic() < deadline:
+            children = psutil.Process(parent.pid).children()
+            time.sleep(0.1)
+        assert children, "no run child started"
+        child = children[0]
+        time.sleep(1.5)  # the child is simulating
+        os.kill(parent.pid, signal.SIGKILL)
+        parent.wait()
+        t_kill = time.monotonic()
+        while time.monotonic() - t_kill < 10:
+            try:
+                if child.status() == psutil.STATUS_ZOMBIE:
+                    break
+            except psutil.NoSuchProcess:
+                break
+            time.sleep(0.1)
+        else:
+            child.kill()
+            raise AssertionError("the run child outlived its killed parent by 10 s")
+    finally:
+        if parent.poll() is None:
+            parent.kill()

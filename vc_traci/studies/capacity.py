@@ -31,7 +31,7 @@ from pathlib import Path
 from .. import atomic
 from ..config import Scenario, load_scenario, read_sumocfg
 from ..errors import ConfigError
-from .isolation import run_json_child
+from .isolation import exit_with_parent, run_json_child
 
 MODES = ("fixed_block", "moving_block", "virtual_coupling")
 STATION_POLICIES = ("convoy", "sequential")
@@ -383,4 +383,5 @@ def run_in_child(folder: str, out: str, mode: str, vc_signalling: str = "fixed_b
 
 
 if __name__ == "__main__":  # child entry point of run_in_child
+    exit_with_parent()  # a killed compare leaves no run going on behind it
     print(json.dumps(run_mode(*sys.argv[1:5])))

@@ -889,4 +889,7 @@ if __name__ == "__main__":  # child entry point of vc_traci.studies.compare.theo
     import json
     import sys
 
+    from .isolation import exit_with_parent
+
+    exit_with_parent()  # a killed compare leaves no theory going on behind it
     print(json.dumps(station_headways(*sys.argv[1:4]).to_dict("records")))
