@@ -41,7 +41,23 @@ def main(argv=None) -> int:
     if not folder.is_dir():
         print(f"error: {folder}: no such folder", file=sys.stderr)
         return 2
-    written = regenerate(folder)
+    import pandas as pd
+
+    try:
+        written = regenerate(folder)
+    except FileNotFoundError as err:  # e.g. a compare folder without stations_by_mode.csv
+        print(f"error: {err.filename}: missing: the folder is incomplete", file=sys.stderr)
+        return 2
+    except pd.errors.EmptyDataError as err:
+        print(f"error: {folder}: an empty table ({err})", file=sys.stderr)
+        return 2
+    if not written and (folder / "results.csv").is_file():
+        # A sweep that varies nothing (one run, or one value per parameter) has no figures.
+        print(
+            f"{folder / 'results.csv'}: nothing to draw: no swept parameter takes two values",
+            file=sys.stderr,
+        )
+        return 0
     if not written:
         print(
             f"error: {folder}: no vc_traci outputs found (trajectory.csv, comparison.csv, "

@@ -138,3 +138,26 @@ def test_a_killed_compare_leaves_no_run_child_behind(tmp_path):
     finally:
         if parent.poll() is None:
             parent.kill()
+
+
+def test_analysis_on_a_compare_folder_without_its_stations_table(tmp_path, capsys):
+    from analysis.__main__ import main as analysis_main
+
+    (tmp_path / "comparison.csv").write_text(
+        "platforms,mode,convoy_size,trains_per_h,passes,reliable\ntrain,fixed_block,3,40.0,30,True\n"
+    )
+    assert analysis_main([str(tmp_path)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("error: ") and "stations_by_mode.csv: missing" in err
+    assert len(err.splitlines()) == 1
+
+
+def test_analysis_on_a_sweep_of_one_run_says_there_is_nothing_to_draw(tmp_path, capsys):
+    from analysis.__main__ import main as analysis_main
+
+    (tmp_path / "results.csv").write_text(
+        "run_id,mode,trains_per_h,theory_trains_per_h,passes,reliable\n"
+        "abc,fixed_block,51.9,51.9,19,True\n"
+    )
+    assert analysis_main([str(tmp_path)]) == 0
+    assert "nothing to draw" in capsys.readouterr().err
