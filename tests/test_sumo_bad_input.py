@@ -402,6 +402,15 @@ CASES = {
         lambda d: edit(d / "metro.rou.xml", r'<vehicle id="c01\.2"', '<vehicle id="c01.1"'),
         r"metro\.rou\.xml: vehicle\['c01\.1'\]: duplicate id",
     ),
+    # SUMO refuses it at start; its reason is in its error log, flushed only on close.
+    "vehicle_id_with_a_space_at_start": (
+        lambda d: edit(d / "metro.rou.xml", r'<vehicle id="c00\.2"', '<vehicle id="c00 2"'),
+        r"SUMO could not start: Invalid vehicle id 'c00 2'\. Contains invalid characters",
+    ),
+    "vehicle_id_with_a_space_later": (  # routes load incrementally: c11 departs at 3300 s
+        lambda d: edit(d / "metro.rou.xml", r'<vehicle id="c11\.2"', '<vehicle id="c11 2"'),
+        r"SUMO stopped: Invalid vehicle id 'c11 2'\. Contains invalid characters",
+    ),
 }
 
 

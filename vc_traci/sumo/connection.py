@@ -73,8 +73,37 @@ def start(args: list[str], gui: bool = False):
     try:
         api.start([sumo_binary(gui), *args])
     except sumo_errors(api) as err:
-        raise SumoError(f"SUMO could not start: {str(err).strip() or type(err).__name__}") from None
+        raise failure(api, args, err, "SUMO could not start") from None
     return api
+
+
+def failure(api, args: list[str], err: BaseException, what: str) -> SumoError:
+    """The error of a SUMO that failed (``api`` is closed), with SUMO's own reason when its
+    error log has one, e.g. "Invalid vehicle id 'a b'. Contains invalid characters." beside
+    the exception's "vehicle cannot be created"."""
+    detail = str(err).strip() or type(err).__name__
+    reasons = [r for r in _logged_errors(api, args) if r != detail]
+    if reasons:
+        detail = f"{reasons[0]} ({detail})"
+    return SumoError(f"{what}: {detail}")
+
+
+def _logged_errors(api, args: list[str]) -> list[str]:
+    """The ``Error:`` lines SUMO wrote to its ``--error-log`` while failing to start. libsumo
+    flushes that log only on ``close``."""
+    try:
+        api.close()
+    except Exception:  # noqa: BLE001 - nothing was running; the error at hand is the start's
+        pass
+    path = next((b for a, b in zip(args, args[1:], strict=False) if a == "--error-log"), None)
+    if not path:
+        return []
+    try:
+        with open(path, encoding="utf-8", errors="replace") as fh:
+            lines = fh.read().splitlines()
+    except OSError:
+        return []
+    return [ln.split("Error:", 1)[1].strip() for ln in lines if ln.startswith("Error:")]
 
 
 @contextmanager

@@ -231,9 +231,7 @@ def run_scenario(
                 bar.close()
             recorder.finish()
         except connection.sumo_errors(api) as err:
-            raise connection.SumoError(
-                f"SUMO stopped: {str(err).strip() or type(err).__name__}"
-            ) from None
+            raise connection.failure(api, args, err, "SUMO stopped") from None
         finally:
             # libsumo keeps step listeners across simulations of one process: remove ours.
             if listener_id is not None:
