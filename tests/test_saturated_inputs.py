@@ -161,3 +161,19 @@ def test_analysis_on_a_sweep_of_one_run_says_there_is_nothing_to_draw(tmp_path, 
     )
     assert analysis_main([str(tmp_path)]) == 0
     assert "nothing to draw" in capsys.readouterr().err
+
+
+def test_a_warmup_beyond_the_runs_is_refused_before_any_run(tmp_path):
+    from vc_traci.studies import sweep
+    from vc_traci.studies.compare import HORIZON_S, compare
+
+    with pytest.raises(ConfigError, match=r"--warmup: must be below the runs' horizon"):
+        compare(METRO, tmp_path / "cmp", platforms=["train"], warmup_s=HORIZON_S + 1.0)
+    assert not (tmp_path / "cmp").exists()
+    spec = tmp_path / "spec.toml"
+    spec.write_text(
+        f'scenario = "{METRO}"\nduration_s = 3600.0\nwarmup_s = 3600.0\n'
+        '[grid]\nmode = ["fixed_block"]\n'
+    )
+    with pytest.raises(ConfigError, match=r"warmup_s: must be below duration_s \(3600 s\)"):
+        sweep.load_spec(spec)

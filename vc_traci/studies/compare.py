@@ -252,6 +252,11 @@ def compare(
     sizes = list(dict.fromkeys(sizes or [own]))
     if any(s < 1 for s in sizes):
         raise ConfigError("--sizes", f"convoy sizes must be >= 1, got {sizes}")
+    if warmup_s is not None and warmup_s >= HORIZON_S:
+        # No pass could ever be counted: every run would be repeated with more trains in vain.
+        raise ConfigError(
+            "--warmup", f"must be below the runs' horizon of {HORIZON_S:g} s, got {warmup_s:g}"
+        )
     # The tables are for the scenario's own convoy size when it is swept, else the first.
     table_size = own if own in sizes else sizes[0]
     sizes = [table_size] + sorted(s for s in sizes if s != table_size)

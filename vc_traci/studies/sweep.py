@@ -151,6 +151,12 @@ def load_spec(path: str | Path) -> dict:
     warmup = None
     if "warmup_s" in data:
         warmup = checks.number(data["warmup_s"], "warmup_s", src, lo=0.0, hi=1e6)
+        if warmup >= duration:
+            raise ConfigError(
+                "warmup_s",
+                f"must be below duration_s ({duration:g} s), got {warmup:g}: no pass would count",
+                src,
+            )
     theory = data.get("theory", True)
     if not isinstance(theory, bool):
         raise ConfigError("theory", f"must be true or false, got {checks.describe(theory)}", src)
