@@ -49,8 +49,17 @@ def _read_trajectory(run_dir: Path, columns: list[str]):
         frame = (
             frame[columns] if set(columns) <= set(frame.columns) else pd.DataFrame(columns=columns)
         )
-        return frame, " (partial)"
-    return pd.read_csv(path, usecols=columns), ""
+        return _ids_as_text(frame), " (partial)"
+    return pd.read_csv(path, usecols=columns, dtype=dict.fromkeys(_TEXT & set(columns), str)), ""
+
+
+_TEXT = {"train", "edge"}  # ids: "01" is not the number 1
+
+
+def _ids_as_text(frame: pd.DataFrame) -> pd.DataFrame:
+    for c in _TEXT & set(frame.columns):
+        frame[c] = frame[c].astype(str)
+    return frame
 
 
 def _summary(run_dir: Path) -> dict:

@@ -954,6 +954,7 @@ def load_scenario(path: str | Path) -> Scenario:
             f"{checks.MAX_STEPS:.0e}",
             src,
         )
+
     def positive_time(name: str) -> float:
         """A top-level time > 0 and <= MAX_TIME_S [s], or the schema's default."""
         value = data.get(name, config_schema.default("", name))

@@ -363,9 +363,7 @@ def _simulate(scenario, out_dir, args, vc, gui, progress, stop, tidy, convoy_of)
                 if interrupted:
                     raise RunInterrupted(out_dir, t, extra["signal"]) from None
             if isinstance(err, connection.sumo_errors(api)):
-                raise connection.SumoError(
-                    f"SUMO stopped: {str(err).strip() or type(err).__name__}"
-                ) from None
+                raise connection.failure(api, args, err, "SUMO stopped") from None
             raise
         finally:
             # libsumo keeps step listeners across simulations of one process: remove ours.
