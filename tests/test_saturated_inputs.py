@@ -177,3 +177,19 @@ def test_a_warmup_beyond_the_runs_is_refused_before_any_run(tmp_path):
     )
     with pytest.raises(ConfigError, match=r"warmup_s: must be below duration_s \(3600 s\)"):
         sweep.load_spec(spec)
+
+
+def test_a_stop_with_until_and_no_duration_is_refused(metro_copy, tmp_path):
+    """The saturated copies all start at t = 0: an absolute `until` would have passed before
+    most trains arrive and their dwell would vanish (capacity nearly doubled, no warning)."""
+    from vc_traci.config import load_scenario
+    from vc_traci.errors import ConfigError
+    from vc_traci.studies.capacity import write_saturated_scenario
+
+    rou = metro_copy / "metro.rou.xml"
+    text = rou.read_text()
+    rou.write_text(
+        text.replace('<stop busStop="S02" duration="25"/>', '<stop busStop="S02" until="30"/>', 1)
+    )
+    with pytest.raises(ConfigError, match=r"stop\['S02'\].*until/ends but no duration"):
+        write_saturated_scenario(load_scenario(metro_copy), tmp_path / "s", "fixed_block", 2)

@@ -93,6 +93,17 @@ def write_saturated_scenario(
         raise ConfigError("n_convoys", f"must be >= 1, got {n_convoys}")
     files, vehicles, shared = _route_elements(scenario)
     template = [vehicles[v] for v in scenario.convoys[0]]
+    for v in template:
+        for stop in v.findall("stop"):
+            if stop.get("duration") is None and (stop.get("until") or stop.get("ends")):
+                where = stop.get("busStop") or stop.get("trainStop") or stop.get("lane")
+                raise ConfigError(
+                    f"vehicle[{v.get('id')!r}].stop[{where!r}]",
+                    "has until/ends but no duration: the saturated copies all start at t = 0, "
+                    "so an absolute time would have passed and the dwell vanish; give the stop "
+                    "a duration",
+                    str(files["route-files"][0]),
+                )
     size = convoy_size or len(template)
     if size < 1:
         raise ConfigError("convoy_size", f"must be >= 1, got {size}")
