@@ -72,7 +72,8 @@ OPENING_ZONE_M = 1500.0  # before a release the follower opens the gap to SUMO's
 SUMO_RAIL_FOLLOW_MARGIN_M = 50.0  # MSCFModel_Rail::followSpeed: margin behind a train >= 30 km/h
 SPEED_MODE_SUMO = 31  # SUMO's default: safe speed, limits, right of way, signals
 # Rail signal states that let a train pass (SUMO: G/g green, O/o off).
-_PROCEED_CODES = np.frombuffer(b"GgOo", dtype=np.uint8)
+_PROCEEDS = np.zeros(256, dtype=bool)
+_PROCEEDS[np.frombuffer(b"GgOo", dtype=np.uint8)] = True
 # SUMO options that would let SUMO teleport a waiting train (a positive value enables them).
 TELEPORT_OPTIONS = (
     "time-to-teleport",
@@ -168,6 +169,9 @@ class VirtualCouplingListener(StepListener):
         self.stop_ids: dict[str, list[tuple[str, float]]] = {}  # (station, dwell) still ahead
         self.route_id_of: dict[str, str] = {}
         self.route_index_of: dict[str, int] = {}  # a rerouter may keep the id: the index drops
+        self._route_ids: list[str] = []  # per row, as last read
+        self._route_index = np.zeros(0)
+        self._route_rows = -1  # membership version the two above are aligned with
         # Couplings and decouplings: (time [s], event, follower, predecessor, edge, position [m]).
         self.coupling_events: list[tuple] = []
         self._signal_states: dict[str, str] = {}
@@ -283,6 +287,17 @@ class VirtualCouplingListener(StepListener):
         self._pred_follower = np.array(
             [index.get(self.predecessor_of[f], -1) for f in self.followers], dtype=int
         )
+        self._chained = self._pred_follower >= 0
+        # Followers between a follower and its convoy's leader, at most (the chain's depth).
+        depth = {}
+        for f in self.followers:
+            k, v, seen = 0, f, {f}
+            while self.predecessor_of.get(v) in index and self.predecessor_of[v] not in seen:
+                v = self.predecessor_of[v]
+                seen.add(v)
+                k += 1
+            depth[f] = k
+        self._chain_depth = max(depth.values(), default=0)
         self._offsets_dirty = True
         self.p_offset = np.zeros(len(self.followers))
         self._offset_any = False
@@ -360,37 +375,49 @@ class VirtualCouplingListener(StepListener):
             at = dict(zip(self._sig_tls, start.tolist(), strict=True))
             self._sig_offsets = np.array([at[t] + k for t, k in self._sig_pairs], dtype=int)
         codes = np.frombuffer("".join(states).encode(), dtype=np.uint8)
-        proceed = np.isin(codes[self._sig_offsets], _PROCEED_CODES)
-        return np.append(~proceed, False)
+        return np.append(~_PROCEEDS[codes[self._sig_offsets]], False)
 
     def movement_authority(self, f_pos, f_v, p_pos) -> np.ndarray:
         """Distance [m] each follower may still run: to the first red signal ahead that its
         convoy's leader has not passed (a red signal behind the leader only protects the route
         the convoy holds, except at a merge where another train competes for the junction), and
         to the rear of the nearest train ahead that is not its predecessor, less d0."""
-        ahead = self.sig_coord > f_pos[:, None]
+        leads = self._leaders()
+        # Only signals within the braking reach at maximum speed can bind this step.
+        b = SPEED_CURVE_FRACTION * self.follower_params.service_brake
+        v_max = self.follower_max_speed
+        reach = v_max * v_max / (2.0 * b) + 2.0 * v_max * self.dt_s + STOP_LINE_M
+        rel = self.sig_coord - f_pos[:, None]
+        ahead = (rel > 0.0) & (rel < reach[:, None])
+        authority = np.full(len(self.followers), np.inf)
         if ahead.any():
-            red = self._signal_red()[self.sig_pair] & ahead
             head = self._convoy_head(p_pos)
             # Only a coupled follower (its predecessor is the train right ahead of it, within
             # T2T range) passes reds behind its leader.
-            coupled = self._leader_is_predecessor()
+            coupled = np.array(
+                [
+                    bool(lead and lead[0] == self.predecessor_of.get(f))
+                    for f, lead in zip(self.followers, leads, strict=True)
+                ],
+                dtype=bool,
+            )
             head = np.where(coupled & np.isfinite(head), head, -np.inf)
             passed = self.sig_coord < head[:, None]
-            contested = red & passed & self.sig_merge
-            if contested.any():
-                passed = passed & ~self._rivals(contested)
-            binding = red & ~passed
-            to_signal = np.where(binding, self.sig_coord - STOP_LINE_M, np.inf).min(axis=1)
-            authority = to_signal - f_pos
-        else:
-            authority = np.full(len(self.followers), np.inf)
-        leader = self._c.VAR_LEADER
+            # Signal states are read only when a signal ahead could bind: one the convoy's
+            # leader has not passed, or a merge signal.
+            candidates = ahead & (~passed | self.sig_merge)
+            if candidates.any():
+                red = self._signal_red()[self.sig_pair] & candidates
+                contested = red & passed & self.sig_merge
+                if contested.any():
+                    passed = passed & ~self._rivals(contested)
+                binding = red & ~passed
+                to_signal = np.where(binding, self.sig_coord - STOP_LINE_M, np.inf).min(axis=1)
+                authority = to_signal - f_pos
         d0 = self.scenario.controller.d0_m
         opening = f_pos >= self.release_at - OPENING_ZONE_M
-        for j, f in enumerate(self.followers):
-            lead = self.results[self.f_rows[j]].get(leader)
-            if not (lead and lead[0]):
+        for j, (f, lead) in enumerate(zip(self.followers, leads, strict=True)):
+            if not (lead and lead[0]) or (lead[0] == self.predecessor_of.get(f) and not opening[j]):
                 continue
             gap = lead[1] + self.min_gap[f]
             if lead[0] != self.predecessor_of.get(f):
@@ -575,28 +602,20 @@ class VirtualCouplingListener(StepListener):
         self.handed_over.discard(f)
         self._rebuild_arrays()
 
-    def _leader_is_predecessor(self) -> np.ndarray:
-        """Per follower: is the first train ahead of it on its path its predecessor?"""
-        leader = self._c.VAR_LEADER
-        out = np.zeros(len(self.followers), dtype=bool)
-        for j, f in enumerate(self.followers):
-            lead = self.results[self.f_rows[j]].get(leader)
-            out[j] = bool(lead and lead[0] == self.predecessor_of.get(f))
-        return out
+    def _leaders(self) -> list:
+        """Per follower: SUMO's leader on its path within the look-ahead, (id, gap) or None."""
+        leader, res = self._c.VAR_LEADER, self.results
+        return [res[r].get(leader) for r in self.f_rows.tolist()]
 
     def _convoy_head(self, p_pos: np.ndarray) -> np.ndarray:
         """Front of each follower's convoy leader [m, in the follower's route frame]: its
         predecessor's position, or, where the predecessor is a follower too, that follower's
         head carried over by the frame offset (a fixed point, at most one pass per train)."""
-        head = p_pos.copy()
-        chained = self._pred_follower >= 0
-        if chained.any():
-            idx = np.where(chained, self._pred_follower, 0)
-            for _ in range(len(self.followers)):
-                new = np.where(chained, head[idx] + self.p_offset, p_pos)
-                if np.array_equal(new, head, equal_nan=True):
-                    break
-                head = new
+        head = p_pos
+        if self._chain_depth:
+            idx = np.where(self._chained, self._pred_follower, 0)
+            for _ in range(self._chain_depth):
+                head = np.where(self._chained, head[idx] + self.p_offset, p_pos)
         return head
 
     def _rivals(self, contested: np.ndarray) -> np.ndarray:
@@ -718,15 +737,30 @@ class VirtualCouplingListener(StepListener):
         if invalid.any():
             speed[invalid] = distance[invalid] = accel[invalid] = np.nan
         self.speed, self.position, self.accel = speed, self.base + distance, accel
-        rid, rix = c.VAR_ROUTE_ID, c.VAR_ROUTE_INDEX
-        index_of = self.route_index_of
-        changed = [
-            v
-            for v, r in zip(self.ids, rows, strict=True)
-            if r[rid] != self.route_id_of[v] or r[rix] < index_of[v]
-        ]
-        for v, r in zip(self.ids, rows, strict=True):
-            index_of[v] = r[rix]
+        # Route changes: a new route id, or a drop of the route index (a rerouter may assign a
+        # named route again). Compared in bulk against the last step; per vehicle only when
+        # something changed or the rows did.
+        route_ids = [r[c.VAR_ROUTE_ID] for r in rows]
+        index = np.fromiter((r[c.VAR_ROUTE_INDEX] for r in rows), float, n)
+        if self._route_rows == self.membership_version:
+            drop = index < self._route_index
+            changed = []
+            if route_ids != self._route_ids or drop.any():
+                changed = [
+                    v
+                    for v, rid, d in zip(self.ids, route_ids, drop.tolist(), strict=True)
+                    if d or rid != self.route_id_of[v]
+                ]
+        else:  # vehicles came or went: by vehicle, against what each had
+            changed = [
+                v
+                for v, rid, ix in zip(self.ids, route_ids, index.tolist(), strict=True)
+                if rid != self.route_id_of[v] or ix < self.route_index_of.get(v, 0)
+            ]
+        if self._route_rows != self.membership_version:
+            self.route_index_of.update(zip(self.ids, index.tolist(), strict=True))
+        self._route_ids, self._route_index = route_ids, index
+        self._route_rows = self.membership_version
         if changed:
             self._on_rerouted(changed)
 
@@ -740,6 +774,8 @@ class VirtualCouplingListener(StepListener):
             r = self.results[i]
             if r[c.VAR_ROAD_ID].startswith(":") or not np.isfinite(self.position[i]):
                 self.route_index_of[v] = 1 << 30  # seen again next step
+                self._route_index[i] = 1 << 30
+                self._route_ids[i] = ""
                 continue  # inside a junction: take the new route when on an edge again
             new = self.geometry.route(tuple(api.vehicle.getRoute(v)))
             index = api.vehicle.getRouteIndex(v)
