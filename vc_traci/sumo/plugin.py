@@ -435,7 +435,7 @@ class VirtualCouplingListener(StepListener):
         c, api = self._c, self.api
         off = np.zeros(len(self.followers))
         release_at = np.full(len(self.followers), np.inf)
-        pending, off_path = False, []
+        pending, off_path, late = False, [], []
         for j, f in enumerate(self.followers):
             p = self.predecessor_of[f]
             fi, pi = self.route_info[f], self.route_info.get(p)
@@ -451,6 +451,15 @@ class VirtualCouplingListener(StepListener):
                 (k for k in range(api.vehicle.getRouteIndex(f), len(fe)) if fe[k] == road), None
             )
             if k is None:
+                # Ahead of it on another path. Where it can no longer stop before the next
+                # signal, the follower takes its predecessor's path through (as above).
+                f_road = self.results[self.f_rows[j]][c.VAR_ROAD_ID]
+                nxt = [x for x, _, _ in fi["signals"] if x > self.position[self.f_rows[j]]]
+                if nxt and self._release_reach(j) >= nxt[0] and not f_road.startswith(":"):
+                    link = api.simulation.findRoute(f_road, road, vType=api.vehicle.getTypeID(f))
+                    if link.edges:
+                        late.append((f, list(link.edges) + list(pe[qp + 1 :])))
+                        continue
                 off_path.append(f)
                 continue
             off[j] = fi["index_start"][k] - pi["index_start"][qp]
@@ -460,6 +469,10 @@ class VirtualCouplingListener(StepListener):
             if m < len(fe) and q < len(pe):  # both go on, on different edges
                 before = [x for x, _, _ in fi["signals"] if x <= fi["index_start"][m] + 1e-6]
                 release_at[j] = before[-1] if before else fi["index_start"][m]
+                if self._release_reach(j) >= release_at[j]:
+                    # Too late to part safely (a route changed near the junction): the convoy
+                    # holds one route through it, so the follower takes its predecessor's.
+                    late.append((f, fe[api.vehicle.getRouteIndex(f) : k] + list(pe[qp:])))
         self.p_offset, self.release_at = off, release_at
         self._offset_any = bool(np.any(off != 0.0))
         self._cross = (
@@ -474,6 +487,28 @@ class VirtualCouplingListener(StepListener):
             & (self.p_rows >= 0)
         )
         self._offsets_dirty = pending
+        taken = []
+        for f, edges in late:
+            try:
+                api.vehicle.setRoute(f, edges)
+            except api.TraCIException as err:
+                _log.warning("%s could not take its predecessor's route: %s", f, err)
+                continue
+            i = self.row_of[f]
+            self.coupling_events.append(
+                (
+                    self.time_s,
+                    "route_taken",
+                    f,
+                    self.predecessor_of[f],
+                    self.results[i][c.VAR_ROAD_ID],
+                    float(self.position[i]),
+                    "too late to part: takes its predecessor's route",
+                )
+            )
+            taken.append(f)
+        if taken:
+            self._on_rerouted(taken)  # its new route at once (rebuilds; paths looked at again)
         for f in off_path:
             self._release(f, "predecessor off its path")
 
@@ -559,17 +594,27 @@ class VirtualCouplingListener(StepListener):
 
     def _refresh_offsets(self) -> None:
         """Followers on another route than their predecessor: the predecessor's position in
-        the follower's frame from SUMO's own gap along the follower's path (the routes' frames
+        the follower's frame from SUMO's own gap when both are on one lane (the routes' frames
         differ by the junction lanes each took; the gap is SUMO's geometry, exactly)."""
-        leader = self._c.VAR_LEADER
+        leader, road = self._c.VAR_LEADER, self._c.VAR_ROAD_ID
+        res = self.results
         for j in np.flatnonzero(self._cross).tolist():
             f = self.followers[j]
-            lead = self.results[self.f_rows[j]].get(leader)
-            if lead and lead[0] == self.predecessor_of.get(f):
+            lead = res[self.f_rows[j]].get(leader)
+            # Only on one lane: across a junction SUMO may report a train approaching on a
+            # conflicting link as the leader, with the gap to the junction.
+            same_lane = res[self.f_rows[j]][road] == res[self.p_rows[j]][road]
+            if same_lane and lead and lead[0] == self.predecessor_of.get(f):
                 front = self.position[self.f_rows[j]] + lead[1] + self.min_gap[f]
                 pred_front = front + self.pred_length_m[j]
                 self.p_offset[j] = pred_front - self.position[self.p_rows[j]]
         self._offset_any = True
+
+    def _release_reach(self, j: int) -> float:
+        """Follower j's coordinate up to which it could not stop at SB, plus the margin [m]."""
+        x, v = float(self.position[self.f_rows[j]]), float(self.speed[self.f_rows[j]])
+        b = float(self.follower_params.service_brake[j])
+        return x + v * v / (2.0 * b) + 2.0 * v * self.dt_s + RELEASE_MARGIN_M
 
     def _release_diverging(self) -> None:
         """Release every follower that could no longer stop at SB before the signal that
