@@ -100,3 +100,23 @@ def test_circuit_generator_runs_600_s(tmp_path):
     assert s["sim_s"] >= 600.0 - 1e-6
     log = (tmp_path / "out" / "sumo" / "sumo.log").read_text()
     assert "teleport" not in log.lower()
+
+
+def test_circuit_dynamic_seed_4_takes_the_predecessors_route_when_too_late_to_part(tmp_path):
+    """Seed 4: a predecessor is rerouted onto another path while its follower is 13 m from a
+    red signal at 14 m/s. Releasing it there made SUMO stop it at 14 m/s^2 and its own follower
+    hit it (margin -44.5 m, 1 collision); now it takes its predecessor's route through."""
+    sys.path.insert(0, str(ROOT / "tools"))
+    try:
+        from make_circuit import write_circuit
+    finally:
+        sys.path.remove(str(ROOT / "tools"))
+    folder = write_circuit(tmp_path / "circuit", n_trains=30, seed=4)
+    text = (folder / "vc.toml").read_text()
+    (folder / "vc.toml").write_text(
+        text[: text.index("[convoys]")] + '[coupling]\nmode = "dynamic"\n'
+    )
+    s = run_child(folder, tmp_path / "out", True, 1000.0)
+    assert s["collisions"] == 0 and s["min_rbd_margin_m"] >= -0.01
+    events = (tmp_path / "out" / "couplings.csv").read_text()
+    assert "route_taken" in events and s["couplings"] > 0
