@@ -84,13 +84,18 @@ def test_y_line_short_run_has_no_collision(y_copy, tmp_path, vc):
     assert "teleport" not in log.lower()
 
 
-def test_circuit_generator_runs_600_s(tmp_path):
+def _circuit(tmp_path, seed: int):
+    """A circuit of 30 trains written by tools/make_circuit.py."""
     sys.path.insert(0, str(ROOT / "tools"))
     try:
         from make_circuit import write_circuit
     finally:
         sys.path.remove(str(ROOT / "tools"))
-    folder = write_circuit(tmp_path / "circuit", n_trains=30, seed=1)
+    return write_circuit(tmp_path / "circuit", n_trains=30, seed=seed)
+
+
+def test_circuit_generator_runs_600_s(tmp_path):
+    folder = _circuit(tmp_path, seed=1)
     cfg = (folder / "circuit.sumocfg").read_text()
     assert "<end " not in cfg
     assert re.search(r"<routeProbReroute id=\"lap_more\"", (folder / "circuit.add.xml").read_text())
@@ -106,12 +111,7 @@ def test_circuit_dynamic_seed_4_takes_the_predecessors_route_when_too_late_to_pa
     """Seed 4: a predecessor is rerouted onto another path while its follower is 13 m from a
     red signal at 14 m/s. Releasing it there made SUMO stop it at 14 m/s^2 and its own follower
     hit it (margin -44.5 m, 1 collision); now it takes its predecessor's route through."""
-    sys.path.insert(0, str(ROOT / "tools"))
-    try:
-        from make_circuit import write_circuit
-    finally:
-        sys.path.remove(str(ROOT / "tools"))
-    folder = write_circuit(tmp_path / "circuit", n_trains=30, seed=4)
+    folder = _circuit(tmp_path, seed=4)
     text = (folder / "vc.toml").read_text()
     (folder / "vc.toml").write_text(
         text[: text.index("[convoys]")] + '[coupling]\nmode = "dynamic"\n'

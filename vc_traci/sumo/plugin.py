@@ -83,6 +83,12 @@ TELEPORT_OPTIONS = (
 )
 
 
+def release_distance_m(speed_mps, service_brake_mps2, dt_s: float):
+    """How far ahead [m] a follower must be released to stop at SB before a point: its SB
+    braking distance, two steps of travel and ``RELEASE_MARGIN_M`` (vectorised)."""
+    return speed_mps**2 / (2.0 * service_brake_mps2) + 2.0 * speed_mps * dt_s + RELEASE_MARGIN_M
+
+
 def _check_no_teleports(api, source: str | None = None) -> None:
     """Followers under control must never be teleported: SUMO teleports a train that waits
     longer than time-to-teleport (300 s by default), e.g. one standing behind a predecessor
@@ -446,10 +452,7 @@ class VirtualCouplingListener(StepListener):
                 off[j], pending = np.nan, True  # no packet this step; again on the next edge
                 continue
             fe, pe = fi["edges"], pi["edges"]
-            qp = api.vehicle.getRouteIndex(p)
-            k = next(
-                (k for k in range(api.vehicle.getRouteIndex(f), len(fe)) if fe[k] == road), None
-            )
+            kf, k, qp, m, q = self._shared_path(f, p, road)
             if k is None:
                 # Ahead of it on another path. Where it can no longer stop before the next
                 # signal, the follower takes its predecessor's path through (as above).
@@ -463,16 +466,13 @@ class VirtualCouplingListener(StepListener):
                 off_path.append(f)
                 continue
             off[j] = fi["index_start"][k] - pi["index_start"][qp]
-            m, q = k, qp
-            while m < len(fe) and q < len(pe) and fe[m] == pe[q]:
-                m, q = m + 1, q + 1
             if m < len(fe) and q < len(pe):  # both go on, on different edges
                 before = [x for x, _, _ in fi["signals"] if x <= fi["index_start"][m] + 1e-6]
                 release_at[j] = before[-1] if before else fi["index_start"][m]
                 if self._release_reach(j) >= release_at[j]:
                     # Too late to part safely (a route changed near the junction): the convoy
                     # holds one route through it, so the follower takes its predecessor's.
-                    late.append((f, fe[api.vehicle.getRouteIndex(f) : k] + list(pe[qp:])))
+                    late.append((f, list(fe[kf:k]) + list(pe[qp:])))
         self.p_offset, self.release_at = off, release_at
         self._offset_any = bool(np.any(off != 0.0))
         self._cross = (
@@ -542,9 +542,8 @@ class VirtualCouplingListener(StepListener):
                 continue
             common, same_stops = self._common_path(x, y)
             # Hysteresis: never couple where it would be released again at once.
-            v = float(self.speed[i])
-            release_reach = v * v / (2.0 * fx.service_brake) + 2.0 * v * self.dt_s
-            need = max(cp.min_common_m, release_reach + RELEASE_MARGIN_M + 100.0)
+            reach = release_distance_m(float(self.speed[i]), fx.service_brake, self.dt_s)
+            need = max(cp.min_common_m, reach + 100.0)
             if common < need or not same_stops:
                 continue
             self.predecessor_of[x] = y
@@ -557,6 +556,22 @@ class VirtualCouplingListener(StepListener):
         if coupled:
             self._rebuild_arrays()
 
+    def _shared_path(self, f: str, p: str, road: str):
+        """Where ``p`` (on edge ``road``) is on ``f``'s route, and how far their routes run
+        together: ``(kf, k, qp, m, q)``: f's route index, the index of ``road`` on f's route
+        at or after it (None: not ahead on f's path), p's route index, and the first indices
+        where the two routes differ (m on f's, q on p's; past the end where one ends)."""
+        api = self.api
+        fe, pe = self.route_info[f]["edges"], self.route_info[p]["edges"]
+        kf, qp = api.vehicle.getRouteIndex(f), api.vehicle.getRouteIndex(p)
+        k = next((k for k in range(kf, len(fe)) if fe[k] == road), None)
+        if k is None:
+            return kf, None, qp, None, None
+        m, q = k, qp
+        while m < len(fe) and q < len(pe) and fe[m] == pe[q]:
+            m, q = m + 1, q + 1
+        return kf, k, qp, m, q
+
     def _common_path(self, x: str, y: str) -> tuple[float, bool]:
         """How far [m] ahead of ``y`` the routes of ``x`` and ``y`` coincide (inf when one of
         them ends on the common stretch), and whether both stop at the same stations there."""
@@ -565,14 +580,10 @@ class VirtualCouplingListener(StepListener):
         if road.startswith(":"):
             return -np.inf, False
         xi, yi = self.route_info[x], self.route_info[y]
-        xe, ye = xi["edges"], yi["edges"]
-        k = next((k for k in range(api.vehicle.getRouteIndex(x), len(xe)) if xe[k] == road), None)
+        _, k, qy, m, q = self._shared_path(x, y, road)
         if k is None:
             return -np.inf, False
-        m, q = k, api.vehicle.getRouteIndex(y)
-        while m < len(xe) and q < len(ye) and xe[m] == ye[q]:
-            m, q = m + 1, q + 1
-        end = xi["index_start"][m] if m < len(xe) and q < len(ye) else np.inf
+        end = xi["index_start"][m] if m < len(xi["edges"]) and q < len(yi["edges"]) else np.inf
         y_pos = xi["index_start"][k] + self.results[self.row_of[y]][self._c.VAR_LANEPOSITION]
         x_pos = float(self.position[self.row_of[x]])
         stretch = (x_pos, end)
@@ -584,7 +595,7 @@ class VirtualCouplingListener(StepListener):
             return {st.stoppingPlaceID for st in api.vehicle.getStops(vid)} & on
 
         # y's stations in x's frame: shift by the offset of the common edge.
-        shift = xi["index_start"][k] - yi["index_start"][api.vehicle.getRouteIndex(y)]
+        shift = xi["index_start"][k] - yi["index_start"][qy]
         if y in self.handed_over:
             y_stops = {sid for sid, _ in self.stop_ids.get(y, [])}
             y_stops &= {sid for sid, a, b in yi["stations"] if stretch[0] < b + shift < stretch[1]}
@@ -613,16 +624,14 @@ class VirtualCouplingListener(StepListener):
     def _release_reach(self, j: int) -> float:
         """Follower j's coordinate up to which it could not stop at SB, plus the margin [m]."""
         x, v = float(self.position[self.f_rows[j]]), float(self.speed[self.f_rows[j]])
-        b = float(self.follower_params.service_brake[j])
-        return x + v * v / (2.0 * b) + 2.0 * v * self.dt_s + RELEASE_MARGIN_M
+        return x + release_distance_m(v, float(self.follower_params.service_brake[j]), self.dt_s)
 
     def _release_diverging(self) -> None:
         """Release every follower that could no longer stop at SB before the signal that
         protects its divergence from its predecessor's path (plus a margin): from there SUMO
         drives it, and that signal keeps it apart from its former predecessor."""
         f_pos, f_v = self.position[self.f_rows], self.speed[self.f_rows]
-        b = self.follower_params.service_brake
-        reach = f_pos + f_v**2 / (2.0 * b) + 2.0 * f_v * self.dt_s + RELEASE_MARGIN_M
+        reach = f_pos + release_distance_m(f_v, self.follower_params.service_brake, self.dt_s)
         for j in np.flatnonzero(reach >= self.release_at).tolist():
             self._release(self.followers[j], "paths diverge ahead")
 

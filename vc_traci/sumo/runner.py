@@ -14,6 +14,7 @@ import time
 import xml.etree.ElementTree as ET
 from datetime import datetime
 from pathlib import Path
+from typing import NamedTuple
 
 from analysis import metrics
 
@@ -272,36 +273,32 @@ def run_scenario(
     tidy = rounded if round_csv else (lambda frame: frame)
     convoy_of = scenario.convoy_of
     with _StopRequests() as stop:
-        result = _simulate(scenario, out_dir, args, vc, gui, progress, stop, tidy, convoy_of)
-        listener, recorder, stream, watch, ended, sim_s, wall_s = result
-        if ended == "interrupted":
-            stream.close()
+        sim = _simulate(scenario, out_dir, args, vc, gui, progress, stop, tidy, convoy_of)
+        if sim.ended == "interrupted":
+            sim.stream.close()
             write_partial(
                 out_dir,
                 "interrupted",
-                sim_s,
-                stream,
+                sim.sim_s,
+                sim.stream,
                 signal=stop.signal,
                 scenario=str(scenario.folder),
                 command_line=command_line,
             )
-            raise RunInterrupted(out_dir, sim_s, stop.signal)
-        return _finish(
-            scenario,
-            out_dir,
-            vc,
-            plots,
-            command_line,
-            warmup_s,
-            tidy,
-            listener,
-            recorder,
-            stream,
-            ended,
-            watch,
-            sim_s,
-            wall_s,
-        )
+            raise RunInterrupted(out_dir, sim.sim_s, stop.signal)
+        return _finish(scenario, out_dir, vc, plots, command_line, warmup_s, tidy, sim)
+
+
+class _Simulated(NamedTuple):
+    """What the simulation loop leaves for the outputs."""
+
+    listener: VirtualCouplingListener
+    recorder: RunRecorder
+    stream: PartialOutputs
+    watch: MotionWatch
+    ended: str
+    sim_s: float
+    wall_s: float
 
 
 def _simulate(scenario, out_dir, args, vc, gui, progress, stop, tidy, convoy_of):
@@ -374,26 +371,14 @@ def _simulate(scenario, out_dir, args, vc, gui, progress, stop, tidy, convoy_of)
             except connection.sumo_errors(api):
                 pass
     wall_s = time.perf_counter() - wall0
-    return listener, recorder, stream, watch, ended, sim_s, wall_s
+    return _Simulated(listener, recorder, stream, watch, ended, sim_s, wall_s)
 
 
 def _finish(
-    scenario,
-    out_dir,
-    vc,
-    plots,
-    command_line,
-    warmup_s,
-    tidy,
-    listener,
-    recorder,
-    stream,
-    ended,
-    watch,
-    sim_s,
-    wall_s,
+    scenario, out_dir, vc, plots, command_line, warmup_s, tidy, sim: _Simulated
 ) -> RunResult:
     """The final outputs of a run that ended (no vehicles left, end time or deadlock)."""
+    listener, recorder, stream, watch, ended, sim_s, wall_s = sim
     sumo_dir = out_dir / "sumo"
     warnings, emergency_warnings = count_warnings(sumo_dir / "sumo.log")
     convoy_of = scenario.convoy_of
