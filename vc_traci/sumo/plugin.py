@@ -328,6 +328,10 @@ class VirtualCouplingListener(StepListener):
         self.has_left = np.isfinite(self.gone_state[0])
         # Heterogeneous convoys: every follower and predecessor has its own vType's physics.
         self.follower_params = train.TrainArrays.stack([self.train_of[f] for f in self.followers])
+        # Only signals within the braking reach at maximum speed can bind a step [m].
+        b = SPEED_CURVE_FRACTION * self.follower_params.service_brake
+        v_max = self.follower_max_speed
+        self._signal_reach = v_max * v_max / (2.0 * b) + 2.0 * v_max * self.dt_s + STOP_LINE_M
         self.pred_length_m = np.array([t.length_m for t in pred_train], dtype=float)
         self.pred_emergency_brake = np.array([t.emergency_brake for t in pred_train], dtype=float)
         self.controller.set_followers(
@@ -389,12 +393,8 @@ class VirtualCouplingListener(StepListener):
         the convoy holds, except at a merge where another train competes for the junction), and
         to the rear of the nearest train ahead that is not its predecessor, less d0."""
         leads = self._leaders()
-        # Only signals within the braking reach at maximum speed can bind this step.
-        b = SPEED_CURVE_FRACTION * self.follower_params.service_brake
-        v_max = self.follower_max_speed
-        reach = v_max * v_max / (2.0 * b) + 2.0 * v_max * self.dt_s + STOP_LINE_M
         rel = self.sig_coord - f_pos[:, None]
-        ahead = (rel > 0.0) & (rel < reach[:, None])
+        ahead = (rel > 0.0) & (rel < self._signal_reach[:, None])
         authority = np.full(len(self.followers), np.inf)
         if ahead.any():
             head = self._convoy_head(p_pos)
