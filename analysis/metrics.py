@@ -43,8 +43,12 @@ def station_table(stops: pd.DataFrame, convoy_of: dict[str, str]) -> pd.DataFram
     df["convoy"] = [convoy_of.get(t, t) for t in df["train"]]
     df["dwell"] = df["departure"] - df["arrival"]
     # A train may come to rest twice on one platform (behind its predecessor, then at the stop
-    # point): its dwell there is the longest stop.
-    df = df.sort_values("dwell", kind="stable").drop_duplicates(["station", "train"], keep="last")
+    # point): its dwell there is the longest stop. Consecutive stops of one train at one station
+    # are one call; a route that comes back to a station (a loop) calls there again.
+    df = df.sort_values(["train", "arrival"], kind="stable")
+    new_call = (df["train"] != df["train"].shift()) | (df["station"] != df["station"].shift())
+    df["call"] = new_call.cumsum()
+    df = df.sort_values("dwell", kind="stable").drop_duplicates("call", keep="last")
     return df.sort_values(["arrival", "train"], kind="stable")[STATION_COLUMNS].reset_index(
         drop=True
     )

@@ -212,7 +212,9 @@ def _x_on_lane(shape: np.ndarray, length: float, pos: float) -> float:
     return float(np.interp(min(max(s, 0.0), total), cum, shape[:, 0]))
 
 
-def plot_coupling_graph(run_dir: Path, path: Path | None = None) -> Path | None:
+def plot_coupling_graph(
+    run_dir: Path, path: Path | None = None, summary: dict | None = None
+) -> Path | None:
     """For runs with couplings (``couplings.csv``): every train's x coordinate on the network
     [km] against time [min], coloured by the edge it started on (its branch), couplings as
     green and decouplings as red triangles: convoys forming where branches merge and splitting
@@ -224,7 +226,8 @@ def plot_coupling_graph(run_dir: Path, path: Path | None = None) -> Path | None:
     if events.empty:
         return None
     traj, partial = _read_trajectory(run_dir, ["time", "train", "edge", "lane_pos"])
-    summary = _summary(run_dir)
+    # ``run`` draws before it writes summary.json: it passes the summary.
+    summary = summary if summary is not None else _summary(run_dir)
     from vc_traci.config import find_scenario, read_sumocfg
 
     try:
@@ -281,6 +284,6 @@ def plot_run(run_dir: str | Path, summary: dict | None = None) -> list[Path]:
         plot_train_graph(run_dir, title=f"({run_dir.name})", summary=summary),
         plot_rbd_margin(run_dir),
         plot_station_throughput(run_dir, summary=summary),
-        plot_coupling_graph(run_dir),
+        plot_coupling_graph(run_dir, summary=summary),
     ]
     return [p for p in made if p is not None]

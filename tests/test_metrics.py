@@ -167,3 +167,23 @@ def test_warm_up_cuts_the_start_up_transient_of_the_last_station():
     # A steady series has no transient: the warm-up is its first pass.
     steady = passes.assign(time=500.0 + 40.0 * np.arange(len(t)))
     assert metrics.warmup_from_passes(steady, ["B"], batch=6) == 500.0
+
+
+def test_station_table_counts_each_call_of_a_loop_route():
+    """A train on a loop calls at A twice, with B between: two rows for A. Two stops in a
+    row at one platform are one call (the longest stop)."""
+    stops = pd.DataFrame(
+        [
+            ("A", "t1", 0.0, 30.0),
+            ("B", "t1", 100.0, 125.0),
+            ("A", "t1", 400.0, 405.0),
+            ("A", "t1", 420.0, 450.0),
+        ],
+        columns=["station", "train", "arrival", "departure"],
+    )
+    st = metrics.station_table(stops, {})
+    assert st[["station", "arrival", "dwell"]].values.tolist() == [
+        ["A", 0.0, 30.0],
+        ["B", 100.0, 25.0],
+        ["A", 420.0, 30.0],
+    ]

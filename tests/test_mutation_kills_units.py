@@ -262,6 +262,19 @@ def test_stopping_law_and_dwell():
     assert stops.update(21.0, a(99.8), a(0.0))[0] == np.inf
 
 
+def test_a_follower_sharing_a_platform_arrives_behind_its_predecessor():
+    """``arrive_from_m``: at rest 40 m short of the stop point but with half the train on the
+    platform (which starts at 0) is an arrival; at rest before that is not."""
+    stops = StationStops(
+        np.array([[100.0]]), np.array([[20.0]]), np.array([1.5]), arrive_from_m=np.array([[50.0]])
+    )
+    stops.update(0.0, a(45.0), a(0.0))
+    assert np.isnan(stops.dwell_until[0])
+    assert stops.update(5.0, a(60.0), a(0.0))[0] == -1.5
+    assert stops.dwell_until[0] == pytest.approx(25.0)
+    assert stops.update(25.0, a(60.0), a(0.0))[0] == np.inf  # its own dwell done: it leaves
+
+
 # --- channel ----------------------------------------------------------------------------------
 def sent_times(episodes, dt, until, n_links=1):
     ch = T2TChannel(n_links, dt, DelayEpisodes(episodes))

@@ -142,7 +142,10 @@ def test_diverging_paths_release_the_follower_before_the_split_signal(tmp_path, 
     assert r["collisions"] == 0 and r["min_margin"] >= -1e-9
     assert len(r["events"]) == 1
     t, kind, follower, pred, edge, pos, reason = r["events"][0]
-    assert (kind, follower, pred, reason) == ("decoupling", "k.1", "k.0", "paths diverge ahead")
+    assert (kind, follower, pred) == ("decoupling", "k.1", "k.0")
+    # Released at its release point, or earlier once its predecessor is wholly on the other
+    # branch (the follower had held back to open the gap to SUMO's following distance).
+    assert reason in ("paths diverge ahead", "predecessor past the divergence")
     # Released on the trunk, before the split signal at the end of t1 (trunk coordinate
     # 2000 m + internal lane): far enough to brake for it at SB.
     assert edge in ("t0", "t1") and pos < 2000.0
@@ -173,7 +176,7 @@ def test_dynamic_coupling_joins_on_the_trunk_and_releases_before_the_split(tmp_p
     # Coupled on the trunk with at least min_common_m of common path ahead of k.0, released
     # before the split signal (trunk coordinate 2000 m).
     assert coupled_at < released_at < 2000.0
-    assert r["events"][1][6] == "paths diverge ahead"
+    assert r["events"][1][6] in ("paths diverge ahead", "predecessor past the divergence")
 
 
 def test_dynamic_coupling_keeps_a_convoy_on_one_path(tmp_path):

@@ -28,8 +28,11 @@ def stopping_acceleration(remaining_m, speed_mps, decel_mps2, time_constant_s: f
 class StationStops:
     """Per follower: its stop points [m along its route] and dwell times [s], in route order.
 
-    ``update`` advances the stop state each step and returns the stopping-law cap on the
-    reference acceleration (+inf where no stop applies).
+    A follower has arrived when it is at rest at or beyond ``arrive_from_m`` of its next stop:
+    by default within ARRIVED_WITHIN_M of the stop point (the ``sequential`` policy); a
+    follower sharing a platform stops behind its predecessor, anywhere with at least half
+    the train on the platform. ``update`` advances the stop state each step and returns the
+    stopping-law cap on the reference acceleration (+inf where no stop applies).
     """
 
     def __init__(
@@ -39,9 +42,11 @@ class StationStops:
         decel_mps2,
         next_stop=None,
         dwell_until=None,
+        arrive_from_m: np.ndarray | None = None,
     ):
         n, width = points_m.shape
         self.points_m, self.dwell_s = points_m, dwell_s
+        self.arrive_from_m = points_m - ARRIVED_WITHIN_M if arrive_from_m is None else arrive_from_m
         self.decel_mps2 = np.asarray(decel_mps2, dtype=float)
         self.next = np.zeros(n, dtype=int) if next_stop is None else np.asarray(next_stop, int)
         self.dwell_until = np.full(n, np.nan) if dwell_until is None else np.asarray(dwell_until)
@@ -59,7 +64,8 @@ class StationStops:
             self.next = self.next + done
             self.dwell_until[done] = np.nan
             return self.update(t_s, position_m, speed_mps)
-        arrive = valid & ~dwelling & (remaining < ARRIVED_WITHIN_M) & (speed_mps < AT_REST_MPS)
+        arrive_from = np.where(valid, self.arrive_from_m[self._rows, k], np.inf)
+        arrive = valid & ~dwelling & (position_m > arrive_from) & (speed_mps < AT_REST_MPS)
         if arrive.any():
             self.dwell_until[arrive] = t_s + self.dwell_s[self._rows, k][arrive]
             dwelling = dwelling | arrive

@@ -92,8 +92,9 @@ def write_saturated_scenario(
     if n_convoys < 1:
         raise ConfigError("n_convoys", f"must be >= 1, got {n_convoys}")
     files, vehicles, shared = _route_elements(scenario)
-    template = [vehicles[v] for v in scenario.convoys[0]]
-    for v in template:
+    routes_root = _routes_root(files)
+    templates = origin_templates(scenario, vehicles, routes_root)
+    for v in (v for t in templates for v in t):
         for stop in v.findall("stop"):
             if stop.get("duration") is None and (stop.get("until") or stop.get("ends")):
                 where = stop.get("busStop") or stop.get("trainStop") or stop.get("lane")
@@ -104,19 +105,26 @@ def write_saturated_scenario(
                     "a duration",
                     str(files["route-files"][0]),
                 )
-    size = convoy_size or len(template)
+    size = convoy_size or len(templates[0])
     if size < 1:
         raise ConfigError("convoy_size", f"must be >= 1, got {size}")
     if platforms not in PLATFORM_RULES + (None,):
         raise ConfigError("platforms", f"must be one of {PLATFORM_RULES}, got {platforms!r}")
-    lead_pos = _lead_depart_pos(template[0], files)
     d0_m = float((controller_overrides or {}).get("d0_m", scenario.controller.d0_m))
-    # Front positions of a convoy standing d0 apart, each train with its own vType's length.
+
+    def _train(template, k):
+        return template[min(k, len(template) - 1)]
+
+    # Per origin: its trains' lengths (each its own vType's) and the fronts of a convoy
+    # standing d0 apart behind the leader's departPos.
     lengths = [
-        scenario.train_for(template[min(k, len(template) - 1)].get("type", "")).length_m
-        for k in range(size)
+        [scenario.train_for(_train(t, k).get("type", "")).length_m for k in range(size)]
+        for t in templates
     ]
-    fronts = [lead_pos - sum(lengths[:k]) - k * d0_m for k in range(size)]
+    fronts = []
+    for t, ls in zip(templates, lengths, strict=True):
+        lead_pos = _lead_depart_pos(t[0], files)
+        fronts.append([lead_pos - sum(ls[:k]) - k * d0_m for k in range(size)])
 
     out_dir.mkdir(parents=True, exist_ok=True)
     root = ET.Element("routes")
@@ -124,20 +132,22 @@ def write_saturated_scenario(
         root.append(copy.deepcopy(e))
     convoys = []
     for c in range(n_convoys):
+        o = c % len(templates)  # the origins take turns
+        template = templates[o]
         ids = []
         for k in range(size):
-            v = copy.deepcopy(template[min(k, len(template) - 1)])
+            v = copy.deepcopy(_train(template, k))
             vid = f"sat{c:03d}.{k}"
             v.set("id", vid)
             v.set("depart", repr(c * headway_s) if headway_s else "0")
             v.set("departSpeed", "0")
             if mode == "virtual_coupling":
-                v.set("departPos", repr(fronts[k]))
+                v.set("departPos", repr(fronts[o][k]))
                 if k:
                     v.set("insertionChecks", "none")
             else:
                 # Independent trains: each departs from the platform end once its block is free.
-                v.set("departPos", repr(lead_pos))
+                v.set("departPos", repr(fronts[o][0]))
                 v.attrib.pop("insertionChecks", None)
             root.append(v)
             ids.append(vid)
@@ -147,20 +157,23 @@ def write_saturated_scenario(
     for key in ("net-file", "additional-files"):
         for p in files[key]:
             shutil.copy2(p, out_dir / p.name)
-    shift_m = 0.0  # the first edge grows at its start when its platform is lengthened
-    if platforms in ("train", "convoy"):
-        need = platform_length_m(lengths, d0_m, platforms)
-        shift_m = set_platform_lengths(out_dir, files, template[0], need, root)
-    if mode == "virtual_coupling" and fronts[-1] + shift_m < 0:
-        # The convoy waits at the origin longer than the track behind its leader: extend the
-        # first edge upstream (a siding before the first station; the line is unchanged).
-        shift_m += extend_origin(out_dir, files, template[0], root, 1.0 - fronts[-1] - shift_m)
-    if mode == "virtual_coupling" and fronts[-1] + shift_m < 0:  # SUMO: from the lane's end
-        raise ConfigError(
-            "convoy_size",
-            f"{size} trains {d0_m:g} m apart do not fit behind the leader's departPos "
-            f"{lead_pos + shift_m:g} m (the last would start at {fronts[-1] + shift_m:g} m)",
-        )
+    # One infrastructure for all modes: every platform of every origin's route as long as
+    # the longest convoy (or train) needs.
+    need = max(platform_length_m(ls, d0_m, platforms or "train") for ls in lengths)
+    for template, front in zip(templates, fronts, strict=True):
+        shift_m = 0.0  # the first edge grows at its start when its platform is lengthened
+        if platforms in ("train", "convoy"):
+            shift_m = set_platform_lengths(out_dir, files, template[0], need, root)
+        if mode == "virtual_coupling" and front[-1] + shift_m < 0:
+            # The convoy waits at the origin longer than the track behind its leader: extend
+            # the first edge upstream (a siding before the first station; the line is as is).
+            shift_m += extend_origin(out_dir, files, template[0], root, 1.0 - front[-1] - shift_m)
+        if mode == "virtual_coupling" and front[-1] + shift_m < 0:  # SUMO: from the lane's end
+            raise ConfigError(
+                "convoy_size",
+                f"{size} trains {d0_m:g} m apart do not fit behind the leader's departPos "
+                f"{front[0] + shift_m:g} m (the last would start at {front[-1] + shift_m:g} m)",
+            )
     adds = ",".join(p.name for p in files["additional-files"])
     cfg = (
         f'<configuration><input><net-file value="{files["net-file"][0].name}"/>'
@@ -188,6 +201,15 @@ def write_saturated_scenario(
     lines += ["[train]"] + [f"{k} = {v!r}" for k, v in scenario.train.as_dict().items()]
     for vtype, params in scenario.trains.items():
         lines += [f'[trains."{vtype}"]'] + [f"{k} = {v!r}" for k, v in params.as_dict().items()]
+    if mode == "virtual_coupling" and scenario.coupling.mode == "dynamic":
+        cp = scenario.coupling
+        lines += [
+            "[coupling]",
+            f'mode = "{cp.mode}"',
+            f"min_common_m = {cp.min_common_m!r}",
+            f"range_m = {cp.range_m!r}",
+            f"check_every_s = {cp.check_every_s!r}",
+        ]
     lines += [
         "[convoys]",
         "explicit = ["
@@ -209,6 +231,35 @@ def write_saturated_scenario(
                 start += DELAY_PERIOD_S
     atomic.write_text(out_dir / "vc.toml", "\n".join(lines) + "\n")
     return out_dir
+
+
+def origin_templates(scenario: Scenario, vehicles: dict, routes: ET.Element) -> list[list]:
+    """The convoys a saturated demand copies: the scenario's first convoy on each distinct
+    route, in the order of ``[convoys]``. A line has one; a network whose branches merge
+    (y_line) has one per branch route, and the saturated convoys take turns among them."""
+    out, seen = [], set()
+    for convoy in scenario.convoys:
+        key = tuple(_route_edges(routes, vehicles[convoy[0]]))
+        if key not in seen:
+            seen.add(key)
+            out.append([vehicles[v] for v in convoy])
+    if not out:
+        raise ConfigError("convoys", "a saturated run copies a convoy: the scenario has none")
+    return out
+
+
+def common_stations(scenario: Scenario) -> list[str] | None:
+    """Stations every origin's route of a saturated run calls at (the trunk of a network
+    whose branches merge), in the first route's order; None for a line (one origin)."""
+    _, vehicles, _ = _route_elements(scenario)
+    files = read_sumocfg(scenario.sumocfg, str(scenario.config_file))
+    templates = origin_templates(scenario, vehicles, _routes_root(files))
+    if len(templates) < 2:
+        return None
+    calls = [
+        [x.get("busStop") or x.get("trainStop") for x in t[0].findall("stop")] for t in templates
+    ]
+    return [sid for sid in calls[0] if sid and all(sid in c for c in calls[1:])]
 
 
 def platform_length_m(lengths_m: list[float], d0_m: float, rule: str) -> float:
@@ -351,12 +402,16 @@ def _route_edges(routes: ET.Element, vehicle: ET.Element) -> list[str]:
 
 
 def _shift_depart_positions(path: Path, edge_shift_m: dict[str, float], edges: list[str]) -> None:
-    """Departure positions are offsets on the first edge: shift them with its lane start."""
+    """Departure positions are offsets on the first edge: shift them with its lane start
+    (only the vehicles that depart from that edge)."""
     shift = edge_shift_m.get(edges[0], 0.0) if edges else 0.0
     if not shift:
         return
     tree = ET.parse(path)
     for v in tree.getroot().iter("vehicle"):
+        own = _route_edges(tree.getroot(), v)
+        if own and own[0] != edges[0]:
+            continue
         if v.get("departPos") not in (None, "", "base", "last", "free", "random", "max"):
             v.set("departPos", repr(float(v.get("departPos")) + shift))
     atomic.write_text(path, ET.tostring(tree.getroot(), encoding="unicode"))

@@ -29,7 +29,7 @@ from .. import atomic
 from ..config import load_scenario
 from ..errors import ConfigError
 from . import theory
-from .capacity import MODES, run_in_child, write_saturated_scenario
+from .capacity import MODES, common_stations, run_in_child, write_saturated_scenario
 from .isolation import run_json_child
 
 PLATFORM_CHOICES = ("train", "convoy", "both")
@@ -197,10 +197,21 @@ def run_job(
             break
         n = max(n + 1, demand_for(run_dir / "passes.csv", warm, min_passes, job.convoy_size))
     table = theory_in_child(folder, job.mode, vc_signalling)
-    th = theory.bottleneck(table)
     theory_of = dict(zip(table["station"], table["trains_per_h"], strict=True))
     for st in stations:
         st["theory_trains_per_h"] = theory_of.get(st["station"])
+    note = ""
+    trunk = common_stations(scenario)
+    if trunk:
+        # Branches that merge: the capacity is the trunk's (branch stations see only their
+        # share of the trains). The theory is the first origin's route alone: a bound that
+        # leaves out the merge's conflicts.
+        from analysis import metrics
+
+        cap = metrics.line_capacity([st for st in stations if st["station"] in trunk])
+        table = table[table["station"].isin(trunk)]
+        note = f"trunk {'/'.join(trunk)}; theory of one route (merge conflicts not modelled)"
+    th = theory.bottleneck(table)
     sim = cap["trains_per_h"]
     row = {
         "platforms": job.platforms,
@@ -221,7 +232,7 @@ def run_job(
         "reliable": cap["reliable"],
         "collisions": summary["collisions"],
         "min_rbd_margin_m": summary["min_rbd_margin_m"],
-        "note": "",
+        "note": note,
     }
     return {"row": row, "stations": stations}
 

@@ -89,6 +89,14 @@ def release_distance_m(speed_mps, service_brake_mps2, dt_s: float):
     return speed_mps**2 / (2.0 * service_brake_mps2) + 2.0 * speed_mps * dt_s + RELEASE_MARGIN_M
 
 
+def _repeats(info: dict) -> bool:
+    """Does a route pass an edge twice (a loop)? Then two trains on it may be laps apart in
+    its coordinates while one is right behind the other on the track."""
+    if "repeats" not in info:
+        info["repeats"] = len(set(info["edges"])) < len(info["edges"])
+    return info["repeats"]
+
+
 def _check_no_teleports(api, source: str | None = None) -> None:
     """Followers under control must never be teleported: SUMO teleports a train that waits
     longer than time-to-teleport (300 s by default), e.g. one standing behind a predecessor
@@ -190,6 +198,10 @@ class VirtualCouplingListener(StepListener):
         self._cross = np.zeros(0, dtype=bool)  # followers on another route than their predecessor
         self.release_at = np.zeros(0)  # follower coordinate of the signal before a divergence
         self.stops: StationStops | None = None
+        self._stop_followers: list[str] = []
+        # Followers that keep their own timetabled dwell under the ``convoy`` policy: those
+        # coupled dynamically (a static convoy is timetabled as one unit and dwells as one).
+        self._own_dwell: set[str] = set()
         self._stop_state: dict[str, tuple[int, float]] = {}
         episodes = [DelayEpisode(0, d.start_s, d.tau_s, d.end_s) for d in scenario.delays]
         self._delay_model = delay_model
@@ -252,11 +264,16 @@ class VirtualCouplingListener(StepListener):
             for st in api.vehicle.getStops(vid)
             if st.stoppingPlaceID in points and points[st.stoppingPlaceID] > position_m
         ]
-        self.stop_plan[vid] = [(points[sid], d) for sid, d in self.stop_ids[vid]]
+        self.stop_plan[vid] = self._plan(vid, self.stop_ids[vid])
         api.vehicle.subscribeLeader(vid, LEADER_LOOKAHEAD_M)
         while api.vehicle.getStops(vid):
             api.vehicle.replaceStop(vid, 0, "")
         self.handed_over.add(vid)
+
+    def _plan(self, vid: str, stops: list[tuple[str, float]]) -> list[tuple[float, float, float]]:
+        """(stop point, dwell [s], platform start) [m in vid's route frame] of ``stops``."""
+        at = {sid: (a, b) for sid, a, b in self.route_info[vid]["stations"]}
+        return [(at[sid][1], d, at[sid][0]) for sid, d in stops]
 
     def _rebuild_arrays(self) -> None:
         """Recompute row indices after vehicles came or went (rare; not per step)."""
@@ -309,6 +326,7 @@ class VirtualCouplingListener(StepListener):
         self._offset_any = False
         self._cross = np.zeros(len(self.followers), dtype=bool)
         self.release_at = np.full(len(self.followers), np.inf)
+        self.diverge_at = self.release_at.copy()  # follower coordinate where the paths part
         # A predecessor that has left the network keeps running, as far as its follower knows,
         # at the speed it left with (at least standing beyond the end of the follower's route):
         # the follower runs out behind it without braking for a phantom stop.
@@ -337,8 +355,10 @@ class VirtualCouplingListener(StepListener):
         self.controller.set_followers(
             self.follower_params, self.pred_length_m, self.pred_emergency_brake
         )
-        if self.control and self.scenario.station_policy == "sequential":
+        if self.control and (self.scenario.station_policy == "sequential" or self._own_dwell):
             self._rebuild_stops()
+        else:
+            self.stops = None
         self.membership_version += 1
 
     def _rebuild_signals(self) -> None:
@@ -441,12 +461,13 @@ class VirtualCouplingListener(StepListener):
         c, api = self._c, self.api
         off = np.zeros(len(self.followers))
         release_at = np.full(len(self.followers), np.inf)
+        diverge_at = release_at.copy()
         pending, off_path, late = False, [], []
         for j, f in enumerate(self.followers):
             p = self.predecessor_of[f]
             fi, pi = self.route_info[f], self.route_info.get(p)
-            if self.p_rows[j] < 0 or fi is pi:
-                continue
+            if self.p_rows[j] < 0 or (fi is pi and not _repeats(fi)):
+                continue  # one route that passes no edge twice: one frame, offset 0
             road = self.results[self.p_rows[j]][c.VAR_ROAD_ID]
             if road.startswith(":"):
                 off[j], pending = np.nan, True  # no packet this step; again on the next edge
@@ -458,7 +479,10 @@ class VirtualCouplingListener(StepListener):
                 # signal, the follower takes its predecessor's path through (as above).
                 f_road = self.results[self.f_rows[j]][c.VAR_ROAD_ID]
                 nxt = [x for x, _, _ in fi["signals"] if x > self.position[self.f_rows[j]]]
-                if nxt and self._release_reach(j) >= nxt[0] and not f_road.startswith(":"):
+                # (Too late means it truly cannot stop before it: a train at rest at a
+                # platform, or creeping up to a red, just before a signal is released, not
+                # sent the other way.)
+                if nxt and self._cannot_stop_before(j, nxt[0]) and not f_road.startswith(":"):
                     link = api.simulation.findRoute(f_road, road, vType=api.vehicle.getTypeID(f))
                     if link.edges:
                         late.append((f, list(link.edges) + list(pe[qp + 1 :])))
@@ -467,13 +491,14 @@ class VirtualCouplingListener(StepListener):
                 continue
             off[j] = fi["index_start"][k] - pi["index_start"][qp]
             if m < len(fe) and q < len(pe):  # both go on, on different edges
+                diverge_at[j] = fi["index_start"][m]
                 before = [x for x, _, _ in fi["signals"] if x <= fi["index_start"][m] + 1e-6]
                 release_at[j] = before[-1] if before else fi["index_start"][m]
-                if self._release_reach(j) >= release_at[j]:
+                if self._cannot_stop_before(j, release_at[j]):
                     # Too late to part safely (a route changed near the junction): the convoy
                     # holds one route through it, so the follower takes its predecessor's.
                     late.append((f, list(fe[kf:k]) + list(pe[qp:])))
-        self.p_offset, self.release_at = off, release_at
+        self.p_offset, self.release_at, self.diverge_at = off, release_at, diverge_at
         self._offset_any = bool(np.any(off != 0.0))
         self._cross = (
             np.array(
@@ -521,6 +546,10 @@ class VirtualCouplingListener(StepListener):
         api, cp, c = self.api, self.scenario.coupling, self._c
         d0 = self.scenario.controller.d0_m
         coupled = False
+        # A convoy is a chain: a train has at most one follower. (Two followers of one train
+        # would each count the other outside their convoy only if SUMO reports it as a rival
+        # at the merge, which it does not for trains it does not drive.)
+        taken = set(self.predecessor_of.values())
         for x in list(self.ids):
             if x in self.handed_over or x in self.predecessor_of:
                 continue
@@ -528,11 +557,21 @@ class VirtualCouplingListener(StepListener):
             if not np.isfinite(self.position[i]) or api.vehicle.isStopped(x):
                 continue
             lead = api.vehicle.getLeader(x, cp.range_m)
-            if not lead or lead[0] not in self.row_of or x in self._convoy_of_follower(lead[0]):
+            if not lead or lead[0] not in self.row_of or lead[0] in taken:
                 continue
-            y, gap = lead[0], lead[1] + self.min_gap[x]
+            if x in self._convoy_of_follower(lead[0]):
+                continue
+            y = lead[0]
             j = self.row_of[y]
             fx, fy = self.train_of[x], self.train_of[y]
+            common, same_stops, y_front = self._common_path(x, y)
+            if not np.isfinite(y_front):
+                continue
+            # The gap (4) the barrier will see once coupled: y's front in x's route frame less
+            # its length. Not SUMO's leader gap: at a merge SUMO reports a train still
+            # crossing from the other branch with the gap to the junction, while its rear
+            # in x's frame (on the branch, behind the merge point) is much closer.
+            gap = y_front - fy.length_m - float(self.position[i])
             safe = float(
                 spacing.safe_gap(
                     self.speed[i], self.speed[j], fx.service_brake, fy.emergency_brake, d0
@@ -540,13 +579,14 @@ class VirtualCouplingListener(StepListener):
             )
             if gap < safe + COUPLING_MARGIN_M:
                 continue
-            common, same_stops = self._common_path(x, y)
             # Hysteresis: never couple where it would be released again at once.
             reach = release_distance_m(float(self.speed[i]), fx.service_brake, self.dt_s)
             need = max(cp.min_common_m, reach + 100.0)
             if common < need or not same_stops:
                 continue
             self.predecessor_of[x] = y
+            taken.add(y)
+            self._own_dwell.add(x)
             self._hand_over(x, float(self.position[i]))
             edge = self.results[i][c.VAR_ROAD_ID]
             self.coupling_events.append(
@@ -572,17 +612,18 @@ class VirtualCouplingListener(StepListener):
             m, q = m + 1, q + 1
         return kf, k, qp, m, q
 
-    def _common_path(self, x: str, y: str) -> tuple[float, bool]:
+    def _common_path(self, x: str, y: str) -> tuple[float, bool, float]:
         """How far [m] ahead of ``y`` the routes of ``x`` and ``y`` coincide (inf when one of
-        them ends on the common stretch), and whether both stop at the same stations there."""
+        them ends on the common stretch), whether both stop at the same stations there, and
+        y's front in x's route frame [m] (-inf, -inf, False when y is not ahead on x's path)."""
         api = self.api
         road = self.results[self.row_of[y]][self._c.VAR_ROAD_ID]
         if road.startswith(":"):
-            return -np.inf, False
+            return -np.inf, False, -np.inf
         xi, yi = self.route_info[x], self.route_info[y]
         _, k, qy, m, q = self._shared_path(x, y, road)
         if k is None:
-            return -np.inf, False
+            return -np.inf, False, -np.inf
         end = xi["index_start"][m] if m < len(xi["edges"]) and q < len(yi["edges"]) else np.inf
         y_pos = xi["index_start"][k] + self.results[self.row_of[y]][self._c.VAR_LANEPOSITION]
         x_pos = float(self.position[self.row_of[x]])
@@ -601,7 +642,7 @@ class VirtualCouplingListener(StepListener):
             y_stops &= {sid for sid, a, b in yi["stations"] if stretch[0] < b + shift < stretch[1]}
         else:
             y_stops = stops(y, yi, shift)
-        return end - y_pos, stops(x, xi, 0.0) == y_stops
+        return end - y_pos, stops(x, xi, 0.0) == y_stops, y_pos
 
     def _refresh_offsets(self) -> None:
         """Followers on another route than their predecessor: the predecessor's position in
@@ -621,10 +662,11 @@ class VirtualCouplingListener(StepListener):
                 self.p_offset[j] = pred_front - self.position[self.p_rows[j]]
         self._offset_any = True
 
-    def _release_reach(self, j: int) -> float:
-        """Follower j's coordinate up to which it could not stop at SB, plus the margin [m]."""
+    def _cannot_stop_before(self, j: int, point_m: float) -> bool:
+        """Would follower j, braking at SB from the next step on, run past ``point_m``?"""
         x, v = float(self.position[self.f_rows[j]]), float(self.speed[self.f_rows[j]])
-        return x + release_distance_m(v, float(self.follower_params.service_brake[j]), self.dt_s)
+        b = float(self.follower_params.service_brake[j])
+        return x + v * self.dt_s + v * v / (2.0 * b) > point_m
 
     def _release_diverging(self) -> None:
         """Release every follower that could no longer stop at SB before the signal that
@@ -635,6 +677,21 @@ class VirtualCouplingListener(StepListener):
         for j in np.flatnonzero(reach >= self.release_at).tolist():
             self._release(self.followers[j], "paths diverge ahead")
 
+    def _release_lagging(self) -> None:
+        """Release (one per call) a follower whose predecessor is already wholly past the
+        point where their paths part, when it can still stop at SB before its next signal: it
+        lagged behind (a red held it) and need not wait until its release point. One that
+        could not stop stays coupled until then, as planned."""
+        p_pos = self.predecessor_state()[0]
+        # Its rear past the point: no part of it is on the follower's path any more.
+        for j in np.flatnonzero(p_pos - self.pred_length_m > self.diverge_at).tolist():
+            f = self.followers[j]
+            x = self.position[self.f_rows[j]]
+            nxt = [s for s, _, _ in self.route_info[f]["signals"] if s > x]
+            if not nxt or not self._cannot_stop_before(j, nxt[0]):
+                self._release(f, "predecessor past the divergence")
+                return
+
     def _release(self, f: str, reason: str) -> None:
         """Hand a follower back to SUMO (decoupling): SUMO's speed mode, its remaining stops
         that it can still brake for, no predecessor; logged in ``coupling_events``."""
@@ -644,7 +701,14 @@ class VirtualCouplingListener(StepListener):
         api.vehicle.setSpeedMode(f, SPEED_MODE_SUMO)
         reach = pos + v * v / (2.0 * self.train_of[f].service_brake) + STOP_LINE_M
         points = {sid: end for sid, _, end in self.route_info[f]["stations"]}
-        for sid, duration in self.stop_ids.get(f, []):
+        remaining = list(self.stop_ids.get(f, []))
+        dwelling = self._dwelling(f)
+        if dwelling is not None:  # the rest of its dwell, at the platform it stands at
+            k, left_s = dwelling
+            remaining = remaining[k:]
+            remaining[0] = (remaining[0][0], left_s)
+            points[remaining[0][0]] = np.inf
+        for sid, duration in remaining:
             if points.get(sid, -np.inf) > reach:
                 try:
                     api.vehicle.setBusStop(f, sid, duration=duration)
@@ -654,6 +718,8 @@ class VirtualCouplingListener(StepListener):
         pred = self.predecessor_of.pop(f, None)
         self.coupling_events.append((self.time_s, "decoupling", f, pred, edge, pos, reason))
         self.handed_over.discard(f)
+        self._own_dwell.discard(f)
+        self._stop_state.pop(f, None)
         self._rebuild_arrays()
 
     def _leaders(self) -> list:
@@ -731,18 +797,40 @@ class VirtualCouplingListener(StepListener):
             return self.train_of[vid]
         return self.scenario.train_for(self.scenario.vehicles[vid].vtype)
 
+    def _dwelling(self, f: str) -> tuple[int, float] | None:
+        """(index into its stops, dwell left [s]) of a follower dwelling under the
+        controller's stop plan now, else None."""
+        if self.stops is None or f not in self._stop_followers:
+            return None
+        j = self._stop_followers.index(f)
+        until = float(self.stops.dwell_until[j])
+        if not np.isfinite(until) or int(self.stops.next[j]) >= len(self.stop_ids.get(f, [])):
+            return None
+        return int(self.stops.next[j]), max(until - self.time_s, 0.0)
+
     def _rebuild_stops(self) -> None:
         if self.stops is not None:
             for j, f in enumerate(self._stop_followers):
-                self._stop_state[f] = (int(self.stops.next[j]), float(self.stops.dwell_until[j]))
-        points, dwell = padded([self.stop_plan[f] for f in self.followers], (np.inf, 0.0))
+                if f in self.handed_over:  # a released train's plan is SUMO's again
+                    self._stop_state[f] = (
+                        int(self.stops.next[j]),
+                        float(self.stops.dwell_until[j]),
+                    )
+        sequential = self.scenario.station_policy == "sequential"
+        plans = [
+            self.stop_plan[f] if sequential or f in self._own_dwell else [] for f in self.followers
+        ]
+        points, dwell, start = padded(plans, (np.inf, 0.0, np.inf))
         state = [self._stop_state.get(f, (0, np.nan)) for f in self.followers]
+        # Sharing a platform: at rest with at least half the train on it (SUMO's rule).
+        half = 0.5 * self.follower_params.length_m[:, None]
         self.stops = StationStops(
             points,
             dwell,
             self.follower_params.service_brake,
             [s[0] for s in state],
             [s[1] for s in state],
+            arrive_from_m=None if sequential else np.minimum(start + half, points) - 1e-9,
         )
         self._stop_followers = list(self.followers)
 
@@ -844,7 +932,7 @@ class VirtualCouplingListener(StepListener):
                     if points.get(sid, -1) > self.position[i]
                 ]
                 self.stop_ids[v] = ahead
-                self.stop_plan[v] = [(points[sid], d) for sid, d in ahead]
+                self.stop_plan[v] = self._plan(v, ahead)
                 self._stop_state.pop(v, None)
             done = True
         if done:
@@ -895,6 +983,8 @@ class VirtualCouplingListener(StepListener):
             before = len(self.followers)
             if np.isfinite(self.release_at).any():
                 self._release_diverging()
+            if len(self.followers) == before and np.isfinite(self.diverge_at).any():
+                self._release_lagging()  # after the planned releases: they come first
             if len(self.followers) == before and not self._offsets_dirty:
                 break
         if not self.followers:

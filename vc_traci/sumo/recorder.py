@@ -31,6 +31,7 @@ from .routes import station_arrays
 STOPPED_MPS = 0.1
 PASS_BEYOND_M = 1.0
 PLATFORM_TOLERANCE_M = 1.0
+CREEP_M = 0.5  # a dwelling train that moves less than this has not left its stop
 FLUSH_EVERY_S = 2.0  # wall time between appends to the *.partial.csv files
 FLUSH_MAX_ROWS = 200_000  # ... or this many trajectory rows buffered, whichever comes first
 STOP_COLUMNS = ["station", "train", "arrival", "departure"]
@@ -199,12 +200,11 @@ class RunRecorder:
         infos = [vc.route_info[v] for v in vc.ids]
         self._sid, self._start, self._end = station_arrays(infos)
         for v in vc.ids:
-            self._state.setdefault(v, [0, None])
+            self._state.setdefault(v, [0, np.nan, np.nan, np.nan])
+        state = np.array([self._state[v][1:] for v in vc.ids], dtype=float).reshape(-1, 3)
         self._next = np.array([self._state[v][0] for v in vc.ids], dtype=int)
         self._gather()
-        self._dwell_since = np.array(
-            [np.nan if self._state[v][1] is None else self._state[v][1] for v in vc.ids]
-        )
+        self._dwell_since, self._stop_pos, self._moving_since = state.T.copy()
         old = getattr(self, "_ids", [])
         prev = dict(zip(old, self._prev_pos.tolist(), strict=False))
         self._prev_pos = np.array(
@@ -224,8 +224,12 @@ class RunRecorder:
 
     def _store_state(self) -> None:
         for i, v in enumerate(self._ids):
-            d = self._dwell_since[i]
-            self._state[v] = [int(self._next[i]), None if np.isnan(d) else float(d)]
+            self._state[v] = [
+                int(self._next[i]),
+                float(self._dwell_since[i]),
+                float(self._stop_pos[i]),
+                float(self._moving_since[i]),
+            ]
 
     def update(self) -> None:
         vc = self.vc
@@ -284,13 +288,25 @@ class RunRecorder:
                 pos <= self._end_k + PLATFORM_TOLERANCE_M
             )
             arrive = stopped & at_platform & ~dwelling
-            leave = dwelling & ~stopped
+            # A stop ends when the train has moved off where it stood, at the time it began to
+            # move: a creep of a few cm (SUMO drawing a released train up to its stop's exact
+            # position) does not split one dwell into two.
+            moving = dwelling & ~stopped
+            self._moving_since[moving & np.isnan(self._moving_since)] = t
+            self._moving_since[dwelling & stopped] = np.nan
+            leave = moving & (np.abs(pos - self._stop_pos) > CREEP_M)
             for i in np.flatnonzero(leave):
                 self.stops.append(
-                    (self._sid[i, k[i]], self._ids[i], float(self._dwell_since[i]), t)
+                    (
+                        self._sid[i, k[i]],
+                        self._ids[i],
+                        float(self._dwell_since[i]),
+                        float(self._moving_since[i]),
+                    )
                 )
-            self._dwell_since[leave] = np.nan
+            self._dwell_since[leave] = self._moving_since[leave] = np.nan
             self._dwell_since[arrive] = t
+            self._stop_pos[arrive] = pos[arrive]
         line = self._line
         beyond = pos > line
         if beyond.any():
