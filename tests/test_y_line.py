@@ -210,3 +210,20 @@ def test_saturated_y_line_takes_turns_between_branches(tmp_path):
     assert routes == ["A_C", "A_C", "B_C", "B_C"] * 2
     sat = load_scenario(folder)
     assert sat.coupling.mode == "dynamic" and len(sat.convoys) == 4
+
+
+def test_compare_of_a_scenario_without_convoys_is_a_clear_error(tmp_path):
+    """Dynamic coupling alone names no convoy: compare has none to copy (was an IndexError)."""
+    folder = tmp_path / "dyn"
+    shutil.copytree(Y_LINE, folder)
+    text = (folder / "vc.toml").read_text()
+    (folder / "vc.toml").write_text(text[: text.index("[convoys]")])
+    proc = subprocess.run(
+        [sys.executable, "-m", "vc_traci", "compare", str(folder), "--out", str(tmp_path / "o")],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        timeout=120,
+    )
+    assert proc.returncode == 2 and "Traceback" not in proc.stderr
+    assert "convoys" in proc.stderr and not (tmp_path / "o" / "comparison.csv").exists()

@@ -259,6 +259,13 @@ def compare(
     from analysis import capacity_plots
 
     scenario = load_scenario(scenario_path)
+    if not scenario.convoys:
+        raise ConfigError(
+            "convoys",
+            "compare copies the scenario's first convoy into a saturated demand: give at "
+            "least one in [convoys] (dynamic coupling alone names none)",
+            str(scenario.config_file),
+        )
     own = len(scenario.convoys[0])
     sizes = list(dict.fromkeys(sizes or [own]))
     if any(s < 1 for s in sizes):
