@@ -188,7 +188,6 @@ class VirtualCouplingListener(StepListener):
         self._route_rows = -1  # membership version the two above are aligned with
         # Couplings and decouplings: (time [s], event, follower, predecessor, edge, position [m]).
         self.coupling_events: list[tuple] = []
-        self._signal_states: dict[str, str] = {}
         self._subscribed_signals: set[str] = set()
         self._offsets_dirty = True
         self._to_release: set[str] = set()  # followers whose predecessor left elsewhere
@@ -258,7 +257,7 @@ class VirtualCouplingListener(StepListener):
         remaining stops kept as the plan, the train ahead watched for the authority."""
         api = self.api
         api.vehicle.setSpeedMode(vid, SPEED_MODE_COMMANDED)
-        points = {sid: end for sid, _, end in self.route_info[vid]["stations"]}
+        points = self._stop_points(vid)
         self.stop_ids[vid] = [
             (st.stoppingPlaceID, st.duration)
             for st in api.vehicle.getStops(vid)
@@ -269,6 +268,10 @@ class VirtualCouplingListener(StepListener):
         while api.vehicle.getStops(vid):
             api.vehicle.replaceStop(vid, 0, "")
         self.handed_over.add(vid)
+
+    def _stop_points(self, vid: str) -> dict[str, float]:
+        """Stop point (platform end) of each station on vid's route [m in its frame]."""
+        return {sid: end for sid, _, end in self.route_info[vid]["stations"]}
 
     def _plan(self, vid: str, stops: list[tuple[str, float]]) -> list[tuple[float, float, float]]:
         """(stop point, dwell [s], platform start) [m in vid's route frame] of ``stops``."""
@@ -311,6 +314,8 @@ class VirtualCouplingListener(StepListener):
             [index.get(self.predecessor_of[f], -1) for f in self.followers], dtype=int
         )
         self._chained = self._pred_follower >= 0
+        self._pred_ids = np.array([self.predecessor_of[f] for f in self.followers], dtype=object)
+        self._f_min_gap = np.array([self.min_gap[f] for f in self.followers], dtype=float)
         # Followers between a follower and its convoy's leader, at most (the chain's depth).
         depth = {}
         for f in self.followers:
@@ -412,7 +417,7 @@ class VirtualCouplingListener(StepListener):
         convoy's leader has not passed (a red signal behind the leader only protects the route
         the convoy holds, except at a merge where another train competes for the junction), and
         to the rear of the nearest train ahead that is not its predecessor, less d0."""
-        leads = self._leaders()
+        other, coupled, gap = self._leaders()
         rel = self.sig_coord - f_pos[:, None]
         ahead = (rel > 0.0) & (rel < self._signal_reach[:, None])
         authority = np.full(len(self.followers), np.inf)
@@ -420,13 +425,6 @@ class VirtualCouplingListener(StepListener):
             head = self._convoy_head(p_pos)
             # Only a coupled follower (its predecessor is the train right ahead of it, within
             # T2T range) passes reds behind its leader.
-            coupled = np.array(
-                [
-                    bool(lead and lead[0] == self.predecessor_of.get(f))
-                    for f, lead in zip(self.followers, leads, strict=True)
-                ],
-                dtype=bool,
-            )
             head = np.where(coupled & np.isfinite(head), head, -np.inf)
             passed = self.sig_coord < head[:, None]
             # Signal states are read only when a signal ahead could bind: one the convoy's
@@ -440,17 +438,14 @@ class VirtualCouplingListener(StepListener):
                 binding = red & ~passed
                 to_signal = np.where(binding, self.sig_coord - STOP_LINE_M, np.inf).min(axis=1)
                 authority = to_signal - f_pos
-        d0 = self.scenario.controller.d0_m
-        opening = f_pos >= self.release_at - OPENING_ZONE_M
-        for j, (f, lead) in enumerate(zip(self.followers, leads, strict=True)):
-            if not (lead and lead[0]) or (lead[0] == self.predecessor_of.get(f) and not opening[j]):
-                continue
-            gap = lead[1] + self.min_gap[f]
-            if lead[0] != self.predecessor_of.get(f):
-                authority[j] = min(authority[j], gap - d0)
-            elif opening[j]:
-                # About to be released: open the gap to what SUMO's own following keeps.
-                authority[j] = min(authority[j], gap - SUMO_RAIL_FOLLOW_MARGIN_M - STOP_LINE_M)
+        if other.any():
+            d0 = self.scenario.controller.d0_m
+            authority = np.where(other, np.minimum(authority, gap - d0), authority)
+        opening = coupled & (f_pos >= self.release_at - OPENING_ZONE_M)
+        if opening.any():
+            # About to be released: open the gap to what SUMO's own following keeps.
+            room = gap - SUMO_RAIL_FOLLOW_MARGIN_M - STOP_LINE_M
+            authority = np.where(opening, np.minimum(authority, room), authority)
         return authority
 
     def _update_paths(self) -> None:
@@ -478,11 +473,15 @@ class VirtualCouplingListener(StepListener):
                 # Ahead of it on another path. Where it can no longer stop before the next
                 # signal, the follower takes its predecessor's path through (as above).
                 f_road = self.results[self.f_rows[j]][c.VAR_ROAD_ID]
-                nxt = [x for x, _, _ in fi["signals"] if x > self.position[self.f_rows[j]]]
+                nxt = self._next_signal(j)
                 # (Too late means it truly cannot stop before it: a train at rest at a
                 # platform, or creeping up to a red, just before a signal is released, not
                 # sent the other way.)
-                if nxt and self._cannot_stop_before(j, nxt[0]) and not f_road.startswith(":"):
+                if (
+                    nxt is not None
+                    and self._cannot_stop_before(j, nxt)
+                    and not f_road.startswith(":")
+                ):
                     link = api.simulation.findRoute(f_road, road, vType=api.vehicle.getTypeID(f))
                     if link.edges:
                         late.append((f, list(link.edges) + list(pe[qp + 1 :])))
@@ -682,15 +681,20 @@ class VirtualCouplingListener(StepListener):
         point where their paths part, when it can still stop at SB before its next signal: it
         lagged behind (a red held it) and need not wait until its release point. One that
         could not stop stays coupled until then, as planned."""
-        p_pos = self.predecessor_state()[0]
+        # Only predecessors on the network have a divergence point (``_update_paths``).
+        rows = np.where(self.p_rows >= 0, self.p_rows, 0)
+        rear = self.position[rows] + self.p_offset - self.pred_length_m
         # Its rear past the point: no part of it is on the follower's path any more.
-        for j in np.flatnonzero(p_pos - self.pred_length_m > self.diverge_at).tolist():
-            f = self.followers[j]
-            x = self.position[self.f_rows[j]]
-            nxt = [s for s, _, _ in self.route_info[f]["signals"] if s > x]
-            if not nxt or not self._cannot_stop_before(j, nxt[0]):
-                self._release(f, "predecessor past the divergence")
+        for j in np.flatnonzero(rear > self.diverge_at).tolist():
+            nxt = self._next_signal(j)
+            if nxt is None or not self._cannot_stop_before(j, nxt):
+                self._release(self.followers[j], "predecessor past the divergence")
                 return
+
+    def _next_signal(self, j: int) -> float | None:
+        """Coordinate of the next rail signal ahead of follower j on its route [m], or None."""
+        x = self.position[self.f_rows[j]]
+        return next((s for s, _, _ in self.route_info[self.followers[j]]["signals"] if s > x), None)
 
     def _release(self, f: str, reason: str) -> None:
         """Hand a follower back to SUMO (decoupling): SUMO's speed mode, its remaining stops
@@ -700,7 +704,7 @@ class VirtualCouplingListener(StepListener):
         api.vehicle.setSpeed(f, -1.0)
         api.vehicle.setSpeedMode(f, SPEED_MODE_SUMO)
         reach = pos + v * v / (2.0 * self.train_of[f].service_brake) + STOP_LINE_M
-        points = {sid: end for sid, _, end in self.route_info[f]["stations"]}
+        points = self._stop_points(f)
         remaining = list(self.stop_ids.get(f, []))
         dwelling = self._dwelling(f)
         if dwelling is not None:  # the rest of its dwell, at the platform it stands at
@@ -722,10 +726,16 @@ class VirtualCouplingListener(StepListener):
         self._stop_state.pop(f, None)
         self._rebuild_arrays()
 
-    def _leaders(self) -> list:
-        """Per follower: SUMO's leader on its path within the look-ahead, (id, gap) or None."""
+    def _leaders(self):
+        """SUMO's leader of each follower on its path within the look-ahead, as masks (another
+        train / its predecessor) and the gap to it [m, front to rear, minGap included]."""
         leader, res = self._c.VAR_LEADER, self.results
-        return [res[r].get(leader) for r in self.f_rows.tolist()]
+        leads = [res[r].get(leader) or ("", 0.0) for r in self.f_rows.tolist()]
+        ids = np.array([lead[0] for lead in leads], dtype=object)
+        gap = np.fromiter((lead[1] for lead in leads), float, len(leads)) + self._f_min_gap
+        has = ids != ""
+        coupled = has & (ids == self._pred_ids)
+        return has & ~coupled, coupled, gap
 
     def _convoy_head(self, p_pos: np.ndarray) -> np.ndarray:
         """Front of each follower's convoy leader [m, in the follower's route frame]: its
@@ -925,7 +935,7 @@ class VirtualCouplingListener(StepListener):
             self.route_info[v] = shifted(new, delta)
             self.route_id_of[v] = r[c.VAR_ROUTE_ID]
             if v in self.stop_ids:  # its remaining stops, on the new route
-                points = {sid: end for sid, _, end in self.route_info[v]["stations"]}
+                points = self._stop_points(v)
                 ahead = [
                     (sid, d)
                     for sid, d in self.stop_ids[v]
