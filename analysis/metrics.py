@@ -38,10 +38,22 @@ HEADWAY_COLUMNS = ["station", "train", "predecessor", "headway_s", "kind"]
 MIN_PASSES = 10  # fewer passes than this in the window: the rate is flagged, not plotted
 
 
-def station_table(stops: pd.DataFrame, convoy_of: dict[str, str]) -> pd.DataFrame:
+def with_convoy_and_dwell(stops: pd.DataFrame, convoy_of: dict[str, str]) -> pd.DataFrame:
+    """Stops (station, train, arrival, departure) with each train's ``convoy`` (its own id
+    when in none) and its ``dwell`` [s]: the columns stations.csv adds."""
     df = stops.copy()
     df["convoy"] = [convoy_of.get(t, t) for t in df["train"]]
     df["dwell"] = df["departure"] - df["arrival"]
+    return df
+
+
+def headway_kind(convoy: str, previous_convoy: str) -> str:
+    """``within`` a convoy when two consecutive passes are of one convoy, else ``between``."""
+    return "within" if convoy == previous_convoy else "between"
+
+
+def station_table(stops: pd.DataFrame, convoy_of: dict[str, str]) -> pd.DataFrame:
+    df = with_convoy_and_dwell(stops, convoy_of)
     # A train may come to rest twice on one platform (behind its predecessor, then at the stop
     # point): its dwell there is the longest stop. Consecutive stops of one train at one station
     # are one call; a route that comes back to a station (a loop) calls there again.
@@ -65,14 +77,13 @@ def headway_table(passes: pd.DataFrame, convoy_of: dict[str, str] | None = None)
             g["convoy"].tolist() if "convoy" in g.columns else [convoy_of.get(t, t) for t in trains]
         )
         for i in range(1, len(g)):
-            same = labels[i] == labels[i - 1]
             rows.append(
                 (
                     station,
                     trains[i],
                     trains[i - 1],
                     float(times[i] - times[i - 1]),
-                    "within" if same else "between",
+                    headway_kind(labels[i], labels[i - 1]),
                 )
             )
     return pd.DataFrame(rows, columns=HEADWAY_COLUMNS)

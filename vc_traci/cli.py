@@ -178,14 +178,7 @@ def _cmd_run(args) -> int:
     from dataclasses import replace
 
     if args.end is not None:
-        if args.end / scenario.step_length_s > MAX_STEPS:
-            from .errors import ConfigError
-
-            raise ConfigError(
-                "--end",
-                f"{args.end:g} s / step_length_s {scenario.step_length_s:g} s = "
-                f"{args.end / scenario.step_length_s:.3g} steps, more than {MAX_STEPS:.0e}",
-            )
+        _check_end(args.end, scenario)
         scenario = replace(scenario, end_s=args.end)
     if args.deadlock_after is not None:
         scenario = replace(scenario, deadlock_after_s=args.deadlock_after)
@@ -217,19 +210,25 @@ def _cmd_run(args) -> int:
     return 0
 
 
+def _check_end(end_s: float, scenario) -> None:
+    """``--end`` within the step limit of the scenario's step length."""
+    if end_s / scenario.step_length_s > MAX_STEPS:
+        from .errors import ConfigError
+
+        raise ConfigError(
+            "--end",
+            f"{end_s:g} s / step_length_s {scenario.step_length_s:g} s = "
+            f"{end_s / scenario.step_length_s:.3g} steps, more than {MAX_STEPS:.0e}",
+        )
+
+
 def _cmd_bench_run(args) -> int:
     from .config import load_scenario
     from .studies.bench_sumo import format_ratio, run_ratio_bench
 
     scenario = load_scenario(args.scenario)
-    if args.end is not None and args.end / scenario.step_length_s > MAX_STEPS:
-        from .errors import ConfigError
-
-        raise ConfigError(
-            "--end",
-            f"{args.end:g} s / step_length_s {scenario.step_length_s:g} s = "
-            f"{args.end / scenario.step_length_s:.3g} steps, more than {MAX_STEPS:.0e}",
-        )
+    if args.end is not None:
+        _check_end(args.end, scenario)
     result = run_ratio_bench(args.scenario, repeats=args.repeats, end_s=args.end)
     print(format_ratio(result))
     if args.json:

@@ -89,14 +89,6 @@ def release_distance_m(speed_mps, service_brake_mps2, dt_s: float):
     return speed_mps**2 / (2.0 * service_brake_mps2) + 2.0 * speed_mps * dt_s + RELEASE_MARGIN_M
 
 
-def _repeats(info: dict) -> bool:
-    """Does a route pass an edge twice (a loop)? Then two trains on it may be laps apart in
-    its coordinates while one is right behind the other on the track."""
-    if "repeats" not in info:
-        info["repeats"] = len(set(info["edges"])) < len(info["edges"])
-    return info["repeats"]
-
-
 def _check_no_teleports(api, source: str | None = None) -> None:
     """Followers under control must never be teleported: SUMO teleports a train that waits
     longer than time-to-teleport (300 s by default), e.g. one standing behind a predecessor
@@ -225,10 +217,9 @@ class VirtualCouplingListener(StepListener):
         self.ids.append(vid)
         self.route_info[vid] = self.geometry.route(tuple(api.vehicle.getRoute(vid)))
         self.route_id_of[vid] = api.vehicle.getRouteID(vid)
-        self.route_index_of[vid] = api.vehicle.getRouteIndex(vid)
         # Route coordinate at departure (the odometer starts at 0 there): the start of the
         # departure edge along the route (departEdge may be a later one) + the lane position.
-        index = api.vehicle.getRouteIndex(vid)
+        index = self.route_index_of[vid] = api.vehicle.getRouteIndex(vid)
         starts = self.route_info[vid]["index_start"]
         edge_start = starts[index] if 0 <= index < len(starts) else 0.0
         self.base_m[vid] = edge_start + api.vehicle.getLanePosition(vid)
@@ -461,7 +452,7 @@ class VirtualCouplingListener(StepListener):
         for j, f in enumerate(self.followers):
             p = self.predecessor_of[f]
             fi, pi = self.route_info[f], self.route_info.get(p)
-            if self.p_rows[j] < 0 or (fi is pi and not _repeats(fi)):
+            if self.p_rows[j] < 0 or (fi is pi and not fi["repeats"]):
                 continue  # one route that passes no edge twice: one frame, offset 0
             road = self.results[self.p_rows[j]][c.VAR_ROAD_ID]
             if road.startswith(":"):

@@ -10,8 +10,8 @@ trains are measured the same way:
   interpolated in time) -- the front-to-front point that headways are measured at.
 
 With a :class:`PartialOutputs`, trajectory samples, stops and passes are appended to
-``*.partial.csv`` files during the run (whole lines, flushed to the OS every ``flush_every_s``
-of wall time or ``max_rows`` buffered samples) and the trajectory is not kept in memory.
+``*.partial.csv`` files during the run (whole lines, flushed to the OS every FLUSH_EVERY_S
+of wall time or FLUSH_MAX_ROWS buffered samples) and the trajectory is not kept in memory.
 """
 
 from __future__ import annotations
@@ -22,6 +22,13 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
+
+from analysis.metrics import (
+    HEADWAY_COLUMNS,
+    STATION_COLUMNS,
+    headway_kind,
+    with_convoy_and_dwell,
+)
 
 from ..control import train
 from ..outputs import SUMO_TRAJECTORY_COLUMNS, read_csv_whole_lines
@@ -36,8 +43,6 @@ FLUSH_EVERY_S = 2.0  # wall time between appends to the *.partial.csv files
 FLUSH_MAX_ROWS = 200_000  # ... or this many trajectory rows buffered, whichever comes first
 STOP_COLUMNS = ["station", "train", "arrival", "departure"]
 PASS_COLUMNS = ["station", "train", "time"]
-PARTIAL_STOP_COLUMNS = ["station", "train", "convoy", "arrival", "departure", "dwell"]
-HEADWAY_COLUMNS = ["station", "train", "predecessor", "headway_s", "kind"]
 
 
 class CsvStream:
@@ -84,17 +89,13 @@ class PartialOutputs:
         out_dir: Path,
         convoy_of: dict[str, str],
         tidy=None,
-        flush_every_s: float = FLUSH_EVERY_S,
-        max_rows: int = FLUSH_MAX_ROWS,
     ):
         self.out_dir = Path(out_dir)
         self.convoy_of = convoy_of
-        self.flush_every_s, self.max_rows = flush_every_s, max_rows
-        self.flushes = 0
         self.last_flush = time.monotonic()
         columns = {
             "trajectory": SUMO_TRAJECTORY_COLUMNS,
-            "stations": PARTIAL_STOP_COLUMNS,
+            "stations": STATION_COLUMNS,
             "passes": PASS_COLUMNS,
             "headways": HEADWAY_COLUMNS,
         }
@@ -109,8 +110,7 @@ class PartialOutputs:
 
     def due(self, buffered_rows: int) -> bool:
         return (
-            buffered_rows >= self.max_rows
-            or time.monotonic() - self.last_flush >= self.flush_every_s
+            buffered_rows >= FLUSH_MAX_ROWS or time.monotonic() - self.last_flush >= FLUSH_EVERY_S
         )
 
     def write(self, trajectory: pd.DataFrame | None, stops: list, passes: list) -> None:
@@ -118,13 +118,10 @@ class PartialOutputs:
             self.streams["trajectory"].write(trajectory)
         if stops:
             df = pd.DataFrame(stops, columns=STOP_COLUMNS)
-            df["convoy"] = [self.convoy_of.get(t, t) for t in df["train"]]
-            df["dwell"] = df["departure"] - df["arrival"]
-            self.streams["stations"].write(df)
+            self.streams["stations"].write(with_convoy_and_dwell(df, self.convoy_of))
         if passes:
             self.streams["passes"].write(pd.DataFrame(passes, columns=PASS_COLUMNS))
             self.streams["headways"].write(self._headways(passes))
-        self.flushes += 1
         self.last_flush = time.monotonic()
 
     def _headways(self, passes: list) -> pd.DataFrame:
@@ -135,8 +132,8 @@ class PartialOutputs:
         for station, tid, t in sorted(passes, key=lambda p: p[2]):
             last = self._last_pass.get(station)
             if last is not None:
-                same = of.get(tid, tid) == of.get(last[0], last[0])
-                rows.append((station, tid, last[0], t - last[1], "within" if same else "between"))
+                kind = headway_kind(of.get(tid, tid), of.get(last[0], last[0]))
+                rows.append((station, tid, last[0], t - last[1], kind))
             self._last_pass[station] = (tid, t)
         return pd.DataFrame(rows, columns=HEADWAY_COLUMNS)
 

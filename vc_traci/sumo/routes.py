@@ -27,16 +27,12 @@ class RouteGeometry:
         self.merge_signals = {
             sig for (i, o), sig in self.signal_of.items() if len(into.get(o, ())) > 1
         }
-        self.stops = []  # (stop id, edge, start pos, end pos)
+        # Stopping places by edge: (stop id, start pos, end pos) on its lane.
+        self._stops_on: dict[str, list[tuple[str, float, float]]] = {}
         for sid in api.busstop.getIDList():
-            lane = api.busstop.getLaneID(sid)
-            self.stops.append(
-                (
-                    sid,
-                    api.lane.getEdgeID(lane),
-                    api.busstop.getStartPos(sid),
-                    api.busstop.getEndPos(sid),
-                )
+            edge = api.lane.getEdgeID(api.busstop.getLaneID(sid))
+            self._stops_on.setdefault(edge, []).append(
+                (sid, api.busstop.getStartPos(sid), api.busstop.getEndPos(sid))
             )
 
     def _via_lanes(self, lane: str, next_edge: str) -> list[tuple[float, float]]:
@@ -66,12 +62,14 @@ class RouteGeometry:
         return positions
 
     def route(self, edges: tuple[str, ...]) -> dict:
-        """{'edge_start': {edge: s}, 'index_start': [s of the i-th edge], 'end': s_end,
+        """{'index_start': [s of the i-th edge], 'end': s_end,
         'stations': [(id, s_start, s_end)],
-        'limits': [(s, speed limit [m/s]) where the limit changes]}."""
+        'limits': [(s, speed limit [m/s]) where the limit changes],
+        'signals': [(stop line s, signal id, link index)], 'edges': edges,
+        'repeats': whether the route passes an edge twice (a loop: two trains on it may be
+        laps apart in its coordinates while one is right behind the other on the track)}."""
         if edges in self._cache:
             return self._cache[edges]
-        starts: dict[str, float] = {}
         s = 0.0
         limits: list[tuple[float, float]] = []  # (start coordinate, speed limit) changes
 
@@ -82,7 +80,6 @@ class RouteGeometry:
         index_starts: list[float] = []  # start of the i-th edge of the route
         signals: list[tuple[float, str, int]] = []  # (stop line [m], signal id, link index)
         for i, edge in enumerate(edges):
-            starts.setdefault(edge, s)
             index_starts.append(s)
             lane = f"{edge}_0"
             limit_from(s, self.api.lane.getMaxSpeed(lane))
@@ -99,19 +96,18 @@ class RouteGeometry:
             (
                 (sid, index_starts[i] + a, index_starts[i] + b)
                 for i, edge in enumerate(edges)
-                for sid, e, a, b in self.stops
-                if e == edge
+                for sid, a, b in self._stops_on.get(edge, ())
             ),
             key=lambda x: x[2],
         )
         info = {
-            "edge_start": starts,
             "index_start": index_starts,
             "end": s,
             "stations": stations,
             "limits": limits,
             "signals": signals,
             "edges": edges,
+            "repeats": len(set(edges)) < len(edges),
         }
         self._cache[edges] = info
         return info
@@ -123,13 +119,13 @@ def shifted(info: dict, delta_m: float) -> dict:
     if delta_m == 0.0:
         return info
     return {
-        "edge_start": {e: x + delta_m for e, x in info["edge_start"].items()},
         "index_start": [x + delta_m for x in info["index_start"]],
         "end": info["end"] + delta_m,
         "stations": [(sid, a + delta_m, b + delta_m) for sid, a, b in info["stations"]],
         "limits": [(x + delta_m, v) for x, v in info["limits"]],
         "signals": [(x + delta_m, tls, k) for x, tls, k in info["signals"]],
         "edges": info["edges"],
+        "repeats": info["repeats"],
     }
 
 

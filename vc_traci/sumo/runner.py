@@ -108,9 +108,6 @@ def count_collisions(path: Path) -> int:
         return 0
 
 
-ENDINGS = ("no_vehicles", "end_time", "deadlock")  # summary.json's "ended"
-
-
 class RunResult:
     def __init__(self, out_dir: Path, summary: dict, recorder: RunRecorder, figures=()):
         self.out_dir, self.summary, self.recorder = out_dir, summary, recorder
@@ -429,7 +426,7 @@ def _finish(
         "sumo_emergency_braking_warnings": emergency_warnings,
         "wall_s": wall_s,
         "sim_s": sim_s,
-        "ended": ended,
+        "ended": ended,  # "no_vehicles", "end_time" or "deadlock"
         "deadlock": None
         if ended != "deadlock"
         else {"message": watch.message, "after_s": scenario.deadlock_after_s, **watch.details},
