@@ -8,6 +8,7 @@ import sys
 import textwrap
 
 import pytest
+from conftest import build_net
 
 VTYPE = """<vType id="metro" vClass="subway" length="100" minGap="10" maxSpeed="22.22"
  decel="1.5" emergencyDecel="1.8" sigma="0" carFollowModel="Rail" trainType="custom"
@@ -18,47 +19,28 @@ VTYPE = """<vType id="metro" vClass="subway" length="100" minGap="10" maxSpeed="
 def _split(tmp_path):
     """A 2 km trunk (signals at 1 km and at the split, 2 km) that splits into branch C
     (22.22 m/s) and branch D (11.11 m/s), each 1.5 km; a convoy of two on trunk -> C."""
-    import sumolib
-
-    from vc_traci.sumo.connection import ensure_sumo_home
-
-    ensure_sumo_home()
     d = tmp_path / "split"
     d.mkdir()
-    (d / "n.nod.xml").write_text(
-        '<nodes><node id="a" x="0" y="0"/><node id="b" x="1000" y="0" type="rail_signal"/>'
-        '<node id="s" x="2000" y="0" type="rail_signal"/>'
-        '<node id="c" x="3500" y="150"/><node id="d" x="3500" y="-150"/></nodes>'
-    )
     edges = [
         ("t0", "a", "b", 22.22),
         ("t1", "b", "s", 22.22),
         ("C", "s", "c", 22.22),
         ("D", "s", "d", 11.11),
     ]
-    (d / "n.edg.xml").write_text(
+    build_net(
+        d,
+        "n",
+        '<nodes><node id="a" x="0" y="0"/><node id="b" x="1000" y="0" type="rail_signal"/>'
+        '<node id="s" x="2000" y="0" type="rail_signal"/>'
+        '<node id="c" x="3500" y="150"/><node id="d" x="3500" y="-150"/></nodes>',
         "<edges>"
         + "".join(
             f'<edge id="{e}" from="{a}" to="{b}" numLanes="1" speed="{v}" allow="subway"/>'
             for e, a, b, v in edges
         )
-        + "</edges>"
-    )
-    subprocess.run(
-        [
-            sumolib.checkBinary("netconvert"),
-            "-n",
-            "n.nod.xml",
-            "-e",
-            "n.edg.xml",
-            "-o",
-            "n.net.xml",
-            "--no-turnarounds",
-            "true",
-        ],
-        cwd=d,
-        check=True,
-        capture_output=True,
+        + "</edges>",
+        "--no-turnarounds",
+        "true",
     )
     (d / "s.rou.xml").write_text(
         f'<routes>{VTYPE}<route id="r" edges="t0 t1 C"/>'

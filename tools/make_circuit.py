@@ -28,7 +28,6 @@ from __future__ import annotations
 
 import argparse
 import math
-import subprocess
 import sys
 from pathlib import Path
 
@@ -186,32 +185,19 @@ def write_network(out: Path) -> None:
             )
     (out / "circuit.nod.xml").write_text("".join(nod) + "</nodes>\n")
     (out / "circuit.edg.xml").write_text("".join(edg) + "</edges>\n")
-    import sumolib
+    from vc_traci.sumo.platforms import BUILD_OPTIONS, netconvert
 
-    from vc_traci.sumo.connection import ensure_sumo_home
-
-    ensure_sumo_home()
-    subprocess.run(
+    netconvert(
         [
-            sumolib.checkBinary("netconvert"),
             "--node-files",
             "circuit.nod.xml",
             "--edge-files",
             "circuit.edg.xml",
             "--output-file",
             "circuit.net.xml",
-            "--no-turnarounds",
-            "true",
-            "--offset.disable-normalization",
-            "true",
-            "--output.street-names",
-            "false",
-            "--no-internal-links",
-            "false",
+            *BUILD_OPTIONS,
         ],
-        cwd=out,
-        check=True,
-        capture_output=True,
+        out,
     )
 
 

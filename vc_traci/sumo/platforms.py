@@ -93,7 +93,7 @@ def lengthen_platforms(
 
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
-        _netconvert(["-s", str(net_file.resolve()), "--plain-output-prefix", "plain"], tmp)
+        netconvert(["-s", str(net_file.resolve()), "--plain-output-prefix", "plain"], tmp)
         nod, edg = ET.parse(tmp / "plain.nod.xml"), ET.parse(tmp / "plain.edg.xml")
         nodes = {n.get("id"): n for n in nod.iter("node")}
         edges = {e.get("id"): e for e in edg.iter("edge")}
@@ -141,7 +141,7 @@ def lengthen_platforms(
             nodes[chain[k]].set("y", f"{y:.3f}")
         nod.write(tmp / "plain.nod.xml", encoding="UTF-8", xml_declaration=True)
         out_net = tmp / net_file.name
-        _netconvert(
+        netconvert(
             ["--node-files", "plain.nod.xml", "--edge-files", "plain.edg.xml",
              "--connection-files", "plain.con.xml", "--tllogic-files", "plain.tll.xml",
              "--output-file", out_net.name, *BUILD_OPTIONS],
@@ -182,7 +182,7 @@ def lengthen_platforms(
     return {"edge_shift_m": shift_m, "edge_scale": scale, "stations": stations}
 
 
-def _netconvert(args: list[str], cwd: Path) -> None:
+def netconvert(args: list[str], cwd: Path) -> None:
     """Run the eclipse-sumo wheel's netconvert in ``cwd`` (SUMO_HOME set for the child only)."""
     import sumo
     import sumolib
