@@ -41,6 +41,12 @@ PLATFORM_MARGIN_M = 10.0  # platform length beyond the train (or convoy) it is b
 SIGNALLING = ("fixed_block", "moving_block")
 
 
+def station_policy_for(platforms: str, convoy_size: int) -> str:
+    """The VC station policy that goes with a platform rule: convoy-long platforms hold a
+    convoy for one dwell (``convoy``), train-long ones one train at a time (``sequential``)."""
+    return "convoy" if platforms == "convoy" and convoy_size > 1 else "sequential"
+
+
 def sumo_signalling_args(mode: str, vc_signalling: str = "fixed_block") -> list[str]:
     """SUMO options for a mode; VC convoys run between the signals of ``vc_signalling``."""
     if vc_signalling not in SIGNALLING:
@@ -251,8 +257,7 @@ def origin_templates(scenario: Scenario, vehicles: dict, routes: ET.Element) -> 
 def common_stations(scenario: Scenario) -> list[str] | None:
     """Stations every origin's route of a saturated run calls at (the trunk of a network
     whose branches merge), in the first route's order; None for a line (one origin)."""
-    _, vehicles, _ = _route_elements(scenario)
-    files = read_sumocfg(scenario.sumocfg, str(scenario.config_file))
+    files, vehicles, _ = _route_elements(scenario)
     templates = origin_templates(scenario, vehicles, _routes_root(files))
     if len(templates) < 2:
         return None

@@ -29,10 +29,15 @@ from .. import atomic
 from ..config import load_scenario
 from ..errors import ConfigError
 from . import theory
-from .capacity import MODES, common_stations, run_in_child, write_saturated_scenario
+from .capacity import (
+    MODES,
+    common_stations,
+    run_in_child,
+    station_policy_for,
+    write_saturated_scenario,
+)
 from .isolation import run_json_child
 
-PLATFORM_CHOICES = ("train", "convoy", "both")
 MIN_PASSES = 30
 MAX_ATTEMPTS = 4
 HORIZON_S = 6 * 3600.0  # cap of a saturated run; it ends when the last train has left
@@ -71,7 +76,7 @@ class Job:
 
     @property
     def policy(self) -> str:
-        return "convoy" if self.platforms == "convoy" and self.convoy_size > 1 else "sequential"
+        return station_policy_for(self.platforms, self.convoy_size)
 
 
 def jobs_for(platforms, sizes, modes=MODES) -> list[Job]:
@@ -91,8 +96,8 @@ def measure(run_dir: Path, mode: str, min_passes: int, warmup_s: float | None = 
     """Steady-state station metrics of a finished run folder (from its ``passes.csv``).
 
     Independent trains (fixed and moving block) count each train as its own convoy. Returns
-    ``(stations, capacity, warmup_s)`` (:func:`analysis.metrics.station_summary`,
-    :func:`analysis.metrics.line_capacity`).
+    ``(stations, capacity, warmup_s, summary)`` (:func:`analysis.metrics.station_summary`,
+    :func:`analysis.metrics.line_capacity`, the warm-up used [s], the run's summary.json).
     """
 
     from analysis import metrics
@@ -167,6 +172,20 @@ def demand_for(passes_csv: Path, warmup_s: float, min_passes: int, size: int) ->
     return math.ceil(1.05 * need / size) + 2
 
 
+def write_job_scenario(job: Job, scenario, out_dir: Path, n_convoys: int) -> Path:
+    """The saturated scenario of a job in ``out_dir/<job folder>/scenario`` (its station
+    policy, size and platform rule, ``n_convoys`` convoys, the runs' horizon)."""
+    return write_saturated_scenario(
+        replace(scenario, station_policy=job.policy),
+        out_dir / job.folder / "scenario",
+        job.mode,
+        n_convoys,
+        convoy_size=job.convoy_size,
+        duration_s=HORIZON_S,
+        platforms=job.platforms,
+    )
+
+
 def run_job(
     job: Job,
     scenario,
@@ -175,21 +194,15 @@ def run_job(
     vc_signalling: str,
     warmup_s: float | None,
     n_convoys: int | None = None,
+    trunk: list[str] | None = None,
 ) -> dict:
-    """Run one job, growing the demand until every station has ``min_passes`` passes."""
-    base = replace(scenario, station_policy=job.policy)
+    """Run one job, growing the demand until every station has ``min_passes`` passes.
+    ``trunk`` (:func:`~vc_traci.studies.capacity.common_stations`): the stations the line's
+    capacity is measured at when branches merge (None: all)."""
     n = n_convoys or _initial_convoys(job.convoy_size, min_passes)
     run_dir = out_dir / job.folder
     for attempt in range(1, MAX_ATTEMPTS + 1):
-        folder = write_saturated_scenario(
-            base,
-            run_dir / "scenario",
-            job.mode,
-            n,
-            convoy_size=job.convoy_size,
-            duration_s=HORIZON_S,
-            platforms=job.platforms,
-        )
+        folder = write_job_scenario(job, scenario, out_dir, n)
         run_in_child(str(folder), str(run_dir), job.mode, vc_signalling)
         stations, cap, warm, summary = measure(run_dir, job.mode, min_passes, warmup_s)
         fewest = min((st["passes"] for st in stations), default=0)
@@ -201,7 +214,6 @@ def run_job(
     for st in stations:
         st["theory_trains_per_h"] = theory_of.get(st["station"])
     note = ""
-    trunk = common_stations(scenario)
     if trunk:
         # Branches that merge: the capacity is the trunk's (branch stations see only their
         # share of the trains). The theory is the first origin's route alone: a bound that
@@ -286,16 +298,7 @@ def compare(
     infeasible: dict[Job, str] = {}
     for job in jobs:
         try:
-            folder = write_saturated_scenario(
-                replace(scenario, station_policy=job.policy),
-                out_dir / job.folder / "scenario",
-                job.mode,
-                2,
-                convoy_size=job.convoy_size,
-                duration_s=HORIZON_S,
-                platforms=job.platforms,
-            )
-            load_scenario(folder)
+            load_scenario(write_job_scenario(job, scenario, out_dir, 2))
         except ConfigError as err:
             if "more track upstream" not in str(err):
                 raise
@@ -314,9 +317,10 @@ def compare(
 
         bar = tqdm(total=len(jobs), desc="capacity runs", unit="run")
     results: dict[Job, dict] = {}
+    trunk = common_stations(scenario)
 
     def one(job):
-        res = run_job(job, scenario, out_dir, min_passes, vc_signalling, warmup_s, n_convoys)
+        res = run_job(job, scenario, out_dir, min_passes, vc_signalling, warmup_s, n_convoys, trunk)
         if bar is not None:
             bar.update(1)
         return job, res

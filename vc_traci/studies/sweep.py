@@ -235,16 +235,14 @@ def point_scenario(base, point: dict, folder: Path) -> Path:
     """Write the scenario of one grid point (built from the loaded ``base``) into ``folder``."""
     from dataclasses import replace
 
-    from .capacity import write_saturated_scenario
+    from .capacity import station_policy_for, write_saturated_scenario
 
     controller = {k: point[k] for k in ("d0_m", "eps_c_s", "class_k") if k in point}
     if "station_policy" in point:
         base = replace(base, station_policy=point["station_policy"])
     elif point.get("platforms") in ("train", "convoy"):
-        # The VC station policy follows the platform rule, as in ``compare``.
         size = int(point.get("convoy_size", len(base.convoys[0])))
-        policy = "convoy" if point["platforms"] == "convoy" and size > 1 else "sequential"
-        base = replace(base, station_policy=policy)
+        base = replace(base, station_policy=station_policy_for(point["platforms"], size))
     return write_saturated_scenario(
         base,
         folder,
@@ -308,19 +306,13 @@ def run_point(scenario_path: str, point: dict, work_dir: str) -> dict:
     (:func:`vc_traci.studies.compare.measure`) and, unless the spec sets ``theory = false``,
     the theoretical bottleneck rate (:mod:`vc_traci.studies.theory`)."""
     from ..config import load_scenario
-    from ..sumo.runner import run_scenario
     from . import theory
+    from .capacity import run_mode
     from .compare import measure
 
     folder = point_scenario(load_scenario(scenario_path), point, Path(work_dir) / "scenario")
     out = Path(work_dir) / "out"
-    run_scenario(
-        load_scenario(folder),
-        out,
-        vc=point["mode"] == "virtual_coupling",
-        progress=False,
-        extra_sumo_args=point_sumo_args(point) + ["--no-warnings", "true"],
-    )
+    run_mode(str(folder), str(out), point["mode"], point.get("signalling", "fixed_block"))
     stations, cap, warm, s = measure(
         out, point["mode"], int(point.get("min_passes", 10)), point.get("warmup_s")
     )

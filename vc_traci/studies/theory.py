@@ -104,7 +104,6 @@ POSITION_EPS = 0.1  # SUMO's POSITION_EPS
 HALTING_MPS = 0.1  # SUMO_const_haltingSpeed
 MB_SAFETY_GAP_M = 50.0  # MSCFModel_Rail::followSpeed: hard-coded margin at >= 30 km/h
 MB_SAFETY_FROM_MPS = 30.0 / 3.6
-GRAVITY = 9.80665
 MODES = ("fixed_block", "moving_block", "virtual_coupling")
 
 
@@ -240,16 +239,9 @@ class Line:
     depart_pos: float  # front of an inserted train
     step_s: float
     physics: RailPhysics
-    d0_m: float = 10.0
     station_policy: str = "convoy"
     convoy_size: int = 1
     followers: dict = field(default_factory=dict)  # VC follower parameters (SB, EB, ...)
-
-    def limit_at(self, s: float) -> float:
-        for a, b, v in self.limits:
-            if a <= s < b:
-                return v
-        return self.limits[-1][2]
 
     def limit_over(self, rear: float, front: float) -> float:
         """Lowest limit over [rear, front] (the whole train)."""
@@ -260,10 +252,9 @@ class Line:
         return out
 
 
-def _sumocfg_files(folder: Path) -> tuple[Path, list[Path], list[Path]]:
-    from ..config import load_scenario, read_sumocfg
+def _sumocfg_files(scenario) -> tuple[Path, list[Path], list[Path]]:
+    from ..config import read_sumocfg
 
-    scenario = load_scenario(folder)
     files = read_sumocfg(scenario.sumocfg, str(scenario.config_file))
     return (
         files["net-file"][0],
@@ -310,7 +301,7 @@ def read_line(folder: str | Path) -> Line:
 
     folder = Path(folder)
     scenario = load_scenario(folder)
-    net_file, route_files, add_files = _sumocfg_files(folder)
+    net_file, route_files, add_files = _sumocfg_files(scenario)
     net = _read_net(net_file)
     vtypes: dict[str, dict] = {}
     routes: dict[str, list[str]] = {}
@@ -399,7 +390,6 @@ def read_line(folder: str | Path) -> Line:
         depart_pos=depart_pos,
         step_s=scenario.step_length_s,
         physics=physics,
-        d0_m=scenario.controller.d0_m,
         station_policy=scenario.station_policy,
         convoy_size=size,
         followers={"params": tp, "controller": scenario.controller},
@@ -440,7 +430,6 @@ class _Train:
     done_stop: bool = False
     passed: float | None = None  # pass time at the line
     waited_at: set = field(default_factory=set)
-    stop_pos: float | None = None
     fits: bool = True  # moving block: the current stop point is a place to dwell at
 
 
@@ -449,15 +438,12 @@ def _simulate_station(
     st: Station,
     moving: bool,
     n_trains: int = 7,
-    length_m: float | None = None,
-    dwell_s: float | None = None,
     t_max: float = 3000.0,
 ) -> tuple[list[float], list[_Train]]:
     """Pass times at ``st`` of ``n_trains`` queued trains; returns (times, trains)."""
     ph = line.physics
     dt = line.step_s
-    length = ph.length_m if length_m is None else length_m
-    dwell = st.dwell_s if dwell_s is None else dwell_s
+    length, dwell = ph.length_m, st.dwell_s
     line_x = st.end + PASS_BEYOND_M
     sig = np.array(line.signals)
     home, origin, entry, first_sig = _section(line, st, moving)
@@ -472,9 +458,6 @@ def _simulate_station(
     pending = n_trains
     t = 0.0
     stopped_rears: dict[int, float] = {}
-
-    def block_of(x: float) -> int:
-        return int(np.searchsorted(sig, x, side="left"))  # block b = (sig[b-1], sig[b]]
 
     while t < t_max:
         # insertion at the section entry, at rest, as soon as there is room
@@ -566,7 +549,6 @@ def _simulate_station(
             ):
                 # SUMO: the first movement comes ``duration`` after the arrival step
                 tr.dwell_left = dwell - dt
-                tr.stop_pos = tr.x
                 stopped_rears[i] = tr.x - length
         for i in list(stopped_rears):
             if trains[i].done_stop:
@@ -585,7 +567,7 @@ def _section(line: Line, st: Station, moving: bool) -> tuple[int, bool, float, f
     ``first_sig`` is the first signal at or after the entry [m]."""
     sig = np.array(line.signals)
     home = int(np.searchsorted(sig, st.start, side="right")) - 1  # last signal before start
-    origin = st.start <= line.depart_pos <= st.end + POSITION_EPS
+    origin = _origin(line, st)
     if origin:
         entry = line.depart_pos
     elif moving:
@@ -616,7 +598,7 @@ def independent_cycle(line: Line, st: Station, moving: bool) -> tuple[float, str
     n = 3 * group + 3
     times, trains = _simulate_station(line, st, moving, n_trains=n)
     cycle = _steady_interval(times, group)
-    origin = st.start <= line.depart_pos <= st.end + POSITION_EPS
+    origin = _origin(line, st)
     waited = sorted(trains[-2].waited_at)
     sig = np.array(line.signals)
     if origin:
