@@ -388,7 +388,11 @@ def _finish(
         passes = passes.assign(convoy=metrics.convoy_labels(passes, couplings))
     headways = metrics.headway_table(passes, convoy_of)
     positions = listener.geometry.station_positions()
-    order = sorted(set(passes["station"]), key=lambda sid: positions.get(sid, float("inf")))
+    # Stations by position; ties (branch stations at one chainage) in the order of their first
+    # pass, not a set's (string hashing varies per process: the order did).
+    order = sorted(
+        dict.fromkeys(passes["station"]), key=lambda sid: positions.get(sid, float("inf"))
+    )
     stations = metrics.station_summary(passes, convoy_of, order, warmup_s=warmup_s)
     for st in stations:
         st["position_m"] = positions.get(st["station"])
