@@ -353,3 +353,18 @@ def test_cleared_episode_leaves_the_other_ones_delay():
     for t, sent in sent_times(eps, 0.02, 3.5):
         if 2.0 - 1e-9 <= t < 3.0 - 1e-9:
             assert sent == pytest.approx(t - 0.1, abs=1e-9), t
+
+
+def test_every_mutant_of_the_mutation_check_still_applies():
+    """tools/mutation_check.py mutates code by exact snippets: a refactor that rewrites one
+    leaves a mutant that can no longer be applied (three had, unnoticed)."""
+    import sys
+    from pathlib import Path
+
+    tools = str(Path(__file__).resolve().parents[1] / "tools")
+    sys.path.insert(0, tools)
+    try:
+        import mutation_check
+    finally:
+        sys.path.remove(tools)
+    assert mutation_check.check_snippets(mutation_check.MUTANTS) == []
