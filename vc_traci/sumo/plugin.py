@@ -24,6 +24,7 @@ virtual stopped train just beyond the end of its route, so it runs out and leave
 from __future__ import annotations
 
 import logging
+import time
 
 import numpy as np
 from traci.step import StepListener
@@ -203,6 +204,11 @@ class VirtualCouplingListener(StepListener):
         self.follower_step = FollowerStep(controller, channel)
         self.channel, self.controller = channel, controller
         self.membership_version = 0
+        # Cost counters (benchmarks): follower-steps controlled, steps with vehicles coming or
+        # going and the wall time [s] their bookkeeping took.
+        self.follower_steps = 0
+        self.membership_events = 0
+        self.membership_wall_s = 0.0
         self.last_output: ControlOutput | None = None
         self.last_rx = None
         self.last_command_mps = np.zeros(0)
@@ -841,6 +847,7 @@ class VirtualCouplingListener(StepListener):
         departed = sim.getDepartedIDList()
         if not arrived and not departed:
             return
+        t0 = time.perf_counter()
         if arrived:
             preds = set(self.predecessor_of.values())
             for vid in arrived & preds:
@@ -862,6 +869,8 @@ class VirtualCouplingListener(StepListener):
         for vid in departed:
             self._on_departed(vid)
         self._rebuild_arrays()
+        self.membership_events += 1
+        self.membership_wall_s += time.perf_counter() - t0
 
     # --- the step -------------------------------------------------------------------------
     def read_state(self) -> None:
@@ -1020,6 +1029,7 @@ class VirtualCouplingListener(StepListener):
             else self.stops.update(self.time_s, f_pos, f_v),
         )
         v_new = res.speed_next_mps
+        self.follower_steps += len(self.followers)
         set_speed = self.api.vehicle.setSpeed
         for vid, speed in zip(self.followers, v_new.tolist(), strict=True):
             if speed == speed:  # not NaN: a follower without a valid state keeps its command

@@ -435,6 +435,11 @@ def _finish(
         if ended != "deadlock"
         else {"message": watch.message, "after_s": scenario.deadlock_after_s, **watch.details},
         "realtime_factor": sim_s / wall_s if wall_s > 0 else None,
+        "perf": {
+            "follower_steps": listener.follower_steps,
+            "membership_events": listener.membership_events,
+            "membership_wall_s": listener.membership_wall_s,
+        },
         "step_length_s": scenario.step_length_s,
         "station_policy": scenario.station_policy,
         "provenance": provenance(scenario, command_line),
