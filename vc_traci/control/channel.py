@@ -18,6 +18,7 @@ from typing import NamedTuple
 import numpy as np
 
 from ..errors import ConfigError
+from . import kernel
 
 _TIME_EPS = 1e-9  # s; steps are k * dt in floating point
 
@@ -209,6 +210,7 @@ class T2TChannel:
         self._current_due = np.zeros(0, dtype=bool)  # ... delivered at once
         self._all_due = False
         self._held = _no_packets(0)  # the freshest packet each follower holds
+        self._fresh_due = self._not_stale = np.zeros(0, dtype=bool)
         self.resize(np.arange(0), n_links)
 
     def _set_capacity(self) -> None:
@@ -275,6 +277,36 @@ class T2TChannel:
             self._buf[:, row] = packet
             self._deliver[row] = np.where(late, deliver, np.inf)
             self._in_flight_until = max(self._in_flight_until, float(deliver[late].max()))
+
+    def send_receive(self, t_s: float, position_m, speed_mps, accel_mps2) -> Received:
+        """:meth:`send` then :meth:`receive`; with the compiled kernel, the common step (no
+        delay can apply now and every packet is plausible: each follower takes this step's
+        packet, whatever is still queued, as ``send`` + ``receive`` do) in one call."""
+        if (
+            kernel.AVAILABLE
+            and not self.delays.may_delay(t_s)
+            and kernel.fresh_packets(
+                self._current,
+                self._held,
+                position_m,
+                speed_mps,
+                accel_mps2,
+                float(t_s),
+                MAX_PLAUSIBLE_POSITION_M,
+                MAX_PLAUSIBLE_SPEED_MPS,
+                MAX_PLAUSIBLE_ACCEL_MPS2,
+            )
+        ):
+            # As send() + receive() on that path: all due, the held packets are this step's.
+            self._all_due = True
+            if len(self._fresh_due) != self.n_links:
+                self._fresh_due = np.ones(self.n_links, dtype=bool)
+                self._not_stale = np.zeros(self.n_links, dtype=bool)
+            self._current_due = self._fresh_due
+            p, v, a, sent = self._held.copy()
+            return Received(p, v, a, sent, self._not_stale.copy())
+        self.send(t_s, position_m, speed_mps, accel_mps2)
+        return self.receive(t_s)
 
     def receive(self, t_s: float) -> Received:
         """Deliver every packet due by ``t_s``; each follower keeps the freshest one."""

@@ -21,7 +21,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from . import train
+from . import kernel, train
 from .channel import Received, T2TChannel
 from .controller import ControlOutput, FollowerController
 
@@ -40,10 +40,22 @@ class RideRecord:
     """Ride quality over a run, for followers whose order may change (membership)."""
 
     def __init__(self) -> None:
-        self.max_decel_mps2 = 0.0
-        self.eb_steps = 0  # follower-steps braking beyond the follower's SB
-        self.max_jerk_mps3 = 0.0
+        # [strongest deceleration [m/s^2], follower-steps beyond SB, largest jerk [m/s^3]]: one
+        # array, so that the compiled step updates it in place.
+        self.state = np.zeros(3)
         self._prev_accel = np.zeros(0)
+
+    @property
+    def max_decel_mps2(self) -> float:
+        return float(self.state[0])
+
+    @property
+    def eb_steps(self) -> int:  # follower-steps braking beyond the follower's SB
+        return int(self.state[1])
+
+    @property
+    def max_jerk_mps3(self) -> float:
+        return float(self.state[2])
 
     def resize(self, keep: np.ndarray, n_new: int) -> None:
         self._prev_accel = np.concatenate([self._prev_accel[keep], np.full(n_new, np.nan)])
@@ -54,24 +66,33 @@ class RideRecord:
             accel_mps2 = np.where(valid, accel_mps2, np.nan)
         if len(accel_mps2):
             decel = -np.nanmin(accel_mps2) if valid.any() else 0.0
-            self.max_decel_mps2 = max(self.max_decel_mps2, float(decel))
-            self.eb_steps += int(np.count_nonzero(accel_mps2 < -service_brake - SB_TOLERANCE_MPS2))
+            self.state[0] = max(self.max_decel_mps2, float(decel))
+            self.state[1] += int(np.count_nonzero(accel_mps2 < -service_brake - SB_TOLERANCE_MPS2))
             jerk = np.abs(accel_mps2 - self._prev_accel) / dt_s
             if np.isfinite(jerk).any():
-                self.max_jerk_mps3 = max(self.max_jerk_mps3, float(np.nanmax(jerk)))
+                self.state[2] = max(self.max_jerk_mps3, float(np.nanmax(jerk)))
         self._prev_accel = accel_mps2
 
 
 class FollowerStep:
-    """Channel + controller + Euler integration for a batch of followers (links in order)."""
+    """Channel + controller + Euler integration for a batch of followers (links in order).
 
-    def __init__(self, controller: FollowerController, channel: T2TChannel):
+    ``compiled`` (default: where :func:`vc_traci.control.kernel.supports` the controller) runs
+    the step as one compiled loop; ``False`` runs the numpy reference. Both give the same
+    numbers.
+    """
+
+    def __init__(
+        self, controller: FollowerController, channel: T2TChannel, compiled: bool | None = None
+    ):
         self.controller = controller
         self.channel = channel
         self.dt_s = channel.dt_s
         self.ride = RideRecord()
         self.ride.resize(np.arange(0), channel.n_links)
         self.infeasible_steps = 0
+        supported = kernel.supports(controller.params)
+        self.compiled = supported if compiled is None else bool(compiled) and supported
 
     def resize(self, keep: np.ndarray, n_new: int) -> None:
         """Keep the followers ``keep`` (in that order) and append ``n_new`` new ones."""
@@ -92,6 +113,17 @@ class FollowerStep:
     ) -> StepResult:
         """Send the predecessors' packets, receive, control and integrate one step."""
         dt = self.dt_s
+        if self.compiled:
+            return self._step_compiled(
+                t_s,
+                position_m,
+                speed_mps,
+                pred_position_m,
+                pred_speed_mps,
+                pred_accel_mps2,
+                speed_limit_mps,
+                accel_cap_mps2,
+            )
         self.channel.send(t_s, pred_position_m, pred_speed_mps, pred_accel_mps2)
         rx = self.channel.receive(t_s)
         out = self.controller.step(
@@ -112,3 +144,67 @@ class FollowerStep:
         self.ride.update(accel, self.controller.followers.service_brake, dt)
         self.infeasible_steps += int(np.count_nonzero(~out.feasible))
         return StepResult(rx, out, accel, v_next)
+
+    def _step_compiled(
+        self,
+        t_s,
+        position_m,
+        speed_mps,
+        pred_position_m,
+        pred_speed_mps,
+        pred_accel_mps2,
+        speed_limit_mps,
+        accel_cap_mps2,
+    ) -> StepResult:
+        """:meth:`step` through :func:`vc_traci.control.kernel.control_step`."""
+        rx = self.channel.send_receive(t_s, pred_position_m, pred_speed_mps, pred_accel_mps2)
+        ctrl = self.controller
+        p, f = ctrl.params, ctrl.followers
+        n = len(f)
+        out = np.empty((9, n))
+        empty = _EMPTY if n else np.zeros(0)
+        position_m = np.asarray(position_m, dtype=float)
+        speed_mps = np.asarray(speed_mps, dtype=float)
+        limit = empty if speed_limit_mps is None else np.asarray(speed_limit_mps, dtype=float)
+        cap = empty if accel_cap_mps2 is None else np.asarray(accel_cap_mps2, dtype=float)
+        self.infeasible_steps += kernel.control_step(
+            position_m,
+            speed_mps,
+            rx.position_m,
+            rx.speed_mps,
+            rx.accel_mps2,
+            rx.stale,
+            t_s - rx.sent_s,
+            limit,
+            speed_limit_mps is not None,
+            cap,
+            accel_cap_mps2 is not None,
+            f.mass_kg,
+            f.davis_c0,
+            f.davis_c1,
+            f.davis_c2,
+            f.service_brake,
+            f.emergency_brake,
+            f.max_brake,
+            ctrl.force_min_n,
+            ctrl.force_max_n,
+            ctrl.pred_length_m,
+            ctrl.pred_emergency_brake,
+            float(p.d0_m),
+            float(p.eps_c_s),
+            kernel.KIND_CODES[p.class_k.kind],
+            float(p.class_k.gain),
+            kernel.FORMULATION_CODES[p.formulation],
+            kernel.INFEASIBLE_CODES[p.infeasible_braking],
+            float(p.tau_max_s),
+            float(self.dt_s),
+            self.ride._prev_accel,
+            out,
+            self.ride.state,
+        )
+        force, force_ref, feasible, ub_rbd, ub_stand, r, deviation, accel, v_next = out
+        result = ControlOutput(force, force_ref, feasible != 0.0, ub_rbd, ub_stand, r, deviation)
+        return StepResult(rx, result, accel, v_next)
+
+
+_EMPTY = np.zeros(1)  # placeholder for an absent per-follower input (never read)

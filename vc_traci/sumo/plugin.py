@@ -30,13 +30,14 @@ import numpy as np
 from traci.step import StepListener
 
 from ..config import Scenario
-from ..control import spacing, train
+from ..control import kernel, spacing, train
 from ..control.channel import DelayEpisode, DelayEpisodes, T2TChannel
 from ..control.controller import ControlOutput, FollowerController
 from ..control.follower_step import FollowerStep
 from ..control.speed_limits import SpeedProfile
 from ..control.stopping import StationStops
 from ..errors import ConfigError
+from . import vehicle_io
 from .routes import RouteGeometry, padded, shifted
 
 _log = logging.getLogger(__name__)
@@ -133,6 +134,8 @@ class VirtualCouplingListener(StepListener):
         control: bool = True,
         delay_model=None,
         colour_convoys: bool = False,
+        io: str = "auto",
+        compiled: bool | None = None,
     ):
         super().__init__()
         self.api = api
@@ -140,16 +143,8 @@ class VirtualCouplingListener(StepListener):
         self.control = control
         self.dt_s = api.simulation.getDeltaT()
         self.geometry = RouteGeometry(api)
-        self._c = api.constants if hasattr(api, "constants") else __import__("traci").constants
-        self._vars = [
-            self._c.VAR_SPEED,
-            self._c.VAR_DISTANCE,
-            self._c.VAR_ACCELERATION,
-            self._c.VAR_ROAD_ID,
-            self._c.VAR_LANEPOSITION,
-            self._c.VAR_ROUTE_ID,
-            self._c.VAR_ROUTE_INDEX,
-        ]
+        self._c = vehicle_io.constants(api)
+        self.io = vehicle_io.make_reader(api, io)
         if control:
             _check_no_teleports(api, str(scenario.sumocfg))
         # sumo-gui: every train of a convoy in its convoy's colour (the view's "given colour").
@@ -201,7 +196,8 @@ class VirtualCouplingListener(StepListener):
             0, self.dt_s, delay_model if delay_model is not None else DelayEpisodes(episodes)
         )
         controller = FollowerController(scenario.controller, train.TrainArrays.stack([]), [], [])
-        self.follower_step = FollowerStep(controller, channel)
+        self.follower_step = FollowerStep(controller, channel, compiled=compiled)
+        self._compiled = self.follower_step.compiled
         self.channel, self.controller = channel, controller
         self.membership_version = 0
         # Cost counters (benchmarks): follower-steps controlled, steps with vehicles coming or
@@ -212,14 +208,22 @@ class VirtualCouplingListener(StepListener):
         self.last_output: ControlOutput | None = None
         self.last_rx = None
         self.last_command_mps = np.zeros(0)
+        self._sent_mps = np.zeros(0)
         self.time_s = 0.0
-        self.position = self.speed = self.accel = np.zeros(0)
+        self.position = self.speed = np.zeros(0)
+        self._invalid = np.zeros(0, dtype=bool)
+        # Vehicles whose SUMO leader is read each step: every train ever handed over (a
+        # subscription, once made, keeps reporting; the getters mirror that exactly).
+        self._leader_watch: set[str] = set()
+        self._leader_ids: list[str] = []
+        self._leader_rows: list[int] = []
+        self._leader_of: dict = {}
         self._rebuild_arrays()
 
     # --- membership -----------------------------------------------------------------------
     def _on_departed(self, vid: str) -> None:
         api = self.api
-        api.vehicle.subscribe(vid, self._vars)
+        self.io.track(vid)
         self.ids.append(vid)
         self.route_info[vid] = self.geometry.route(tuple(api.vehicle.getRoute(vid)))
         self.route_id_of[vid] = api.vehicle.getRouteID(vid)
@@ -261,7 +265,8 @@ class VirtualCouplingListener(StepListener):
             if st.stoppingPlaceID in points and points[st.stoppingPlaceID] > position_m
         ]
         self.stop_plan[vid] = self._plan(vid, self.stop_ids[vid])
-        api.vehicle.subscribeLeader(vid, LEADER_LOOKAHEAD_M)
+        self.io.watch_leader(vid, LEADER_LOOKAHEAD_M)
+        self._leader_watch.add(vid)
         while api.vehicle.getStops(vid):
             api.vehicle.replaceStop(vid, 0, "")
         self.handed_over.add(vid)
@@ -278,12 +283,17 @@ class VirtualCouplingListener(StepListener):
     def _rebuild_arrays(self) -> None:
         """Recompute row indices after vehicles came or went (rare; not per step)."""
         self.row_of = {v: i for i, v in enumerate(self.ids)}
+        self._leader_ids = [v for v in self.ids if v in self._leader_watch]
+        self._leader_rows = [self.row_of[v] for v in self._leader_ids]
         self.base = np.array([self.base_m[v] for v in self.ids], dtype=float)
         old = {f: i for i, f in enumerate(self.followers)}
         new_followers = [v for v in self.ids if v in self.handed_over]
         keep = [f for f in new_followers if f in old]
         added = [f for f in new_followers if f not in old]
-        self.follower_step.resize(np.array([old[f] for f in keep], dtype=int), len(added))
+        kept = np.array([old[f] for f in keep], dtype=int)
+        self.follower_step.resize(kept, len(added))
+        # The speed each follower was last commanded (SUMO holds it); NaN: none yet.
+        self._sent_mps = np.concatenate([self._sent_mps[kept], np.full(len(added), np.nan)])
         self.followers = keep + added
         link_of = {f: j for j, f in enumerate(self.followers)}
         if self._delay_model is None:
@@ -329,6 +339,9 @@ class VirtualCouplingListener(StepListener):
         self._cross = np.zeros(len(self.followers), dtype=bool)
         self.release_at = np.full(len(self.followers), np.inf)
         self.diverge_at = self.release_at.copy()  # follower coordinate where the paths part
+        self._any_cross = self._any_release = self._any_diverge = False
+        self._track_limit = None
+        self._curve_decel = None
         # A predecessor that has left the network keeps running, as far as its follower knows,
         # at the speed it left with (at least standing beyond the end of the follower's route):
         # the follower runs out behind it without braking for a phantom stop.
@@ -349,7 +362,7 @@ class VirtualCouplingListener(StepListener):
         # Heterogeneous convoys: every follower and predecessor has its own vType's physics.
         self.follower_params = train.TrainArrays.stack([self.train_of[f] for f in self.followers])
         # Only signals within the braking reach at maximum speed can bind a step [m].
-        b = SPEED_CURVE_FRACTION * self.follower_params.service_brake
+        b = self._curve_decel = SPEED_CURVE_FRACTION * self.follower_params.service_brake
         v_max = self.follower_max_speed
         self._signal_reach = v_max * v_max / (2.0 * b) + 2.0 * v_max * self.dt_s + STOP_LINE_M
         self.pred_length_m = np.array([t.length_m for t in pred_train], dtype=float)
@@ -388,26 +401,29 @@ class VirtualCouplingListener(StepListener):
             dtype=bool,
         ).reshape(coord.shape)
         self._sig_pairs = pairs
-        var = self._c.TL_RED_YELLOW_GREEN_STATE
-        for t in {t for t, _ in pairs} - self._subscribed_signals:
-            self.api.trafficlight.subscribe(t, [var])
+        for t in sorted({t for t, _ in pairs} - self._subscribed_signals):
+            self.io.watch_signal(t)
             self._subscribed_signals.add(t)
-        self._sig_tls = sorted({t for t, _ in pairs})
-        self._sig_offsets = None  # state string offsets, from the first read
 
-    def _signal_red(self) -> np.ndarray:
-        """Per distinct (signal, link) pair: does it stop a train now? (plus a False pad)."""
+    def _signal_red(self, candidates: np.ndarray) -> np.ndarray:
+        """Per distinct (signal, link) pair: does it stop a train now? (plus a False pad).
+        Only the pairs of ``candidates`` (a mask over ``sig_pair``) are read; the others are
+        False."""
         if not self._sig_pairs:
             return np.zeros(1, dtype=bool)
-        res = self.api.trafficlight.getAllSubscriptionResults()
-        var = self._c.TL_RED_YELLOW_GREEN_STATE
-        states = [res[t][var] for t in self._sig_tls]
-        if self._sig_offsets is None:
-            start = np.cumsum([0] + [len(x) for x in states[:-1]])
-            at = dict(zip(self._sig_tls, start.tolist(), strict=True))
-            self._sig_offsets = np.array([at[t] + k for t, k in self._sig_pairs], dtype=int)
-        codes = np.frombuffer("".join(states).encode(), dtype=np.uint8)
-        return np.append(~_PROCEEDS[codes[self._sig_offsets]], False)
+        wanted = np.unique(self.sig_pair[candidates])
+        return self._signal_red_pairs(wanted[wanted < len(self._sig_pairs)])
+
+    def _signal_red_pairs(self, wanted: np.ndarray) -> np.ndarray:
+        """:meth:`_signal_red` of the pairs with indices ``wanted``."""
+        red = np.zeros(len(self._sig_pairs) + 1, dtype=bool)
+        wanted = wanted.tolist()
+        pairs = [self._sig_pairs[u] for u in wanted]
+        tls = sorted({t for t, _ in pairs})
+        state = dict(zip(tls, self.io.signal_states(tls), strict=True))
+        codes = np.frombuffer("".join(state[t][k] for t, k in pairs).encode(), dtype=np.uint8)
+        red[wanted] = ~_PROCEEDS[codes]
+        return red
 
     def movement_authority(self, f_pos, f_v, p_pos) -> np.ndarray:
         """Distance [m] each follower may still run: to the first red signal ahead that its
@@ -415,6 +431,25 @@ class VirtualCouplingListener(StepListener):
         the convoy holds, except at a merge where another train competes for the junction), and
         to the rear of the nearest train ahead that is not its predecessor, less d0."""
         other, coupled, gap = self._leaders()
+        if self._compiled:
+            authority = self._signal_authority_compiled(f_pos, p_pos, coupled)
+        else:
+            authority = self._signal_authority(f_pos, p_pos, coupled)
+        if other.any():
+            d0 = self.scenario.controller.d0_m
+            authority = np.where(other, np.minimum(authority, gap - d0), authority)
+        # (No release point: no follower is in an opening zone.)
+        opening = (
+            coupled & (f_pos >= self.release_at - OPENING_ZONE_M) if self._any_release else None
+        )
+        if opening is not None and opening.any():
+            # About to be released: open the gap to what SUMO's own following keeps.
+            room = gap - SUMO_RAIL_FOLLOW_MARGIN_M - STOP_LINE_M
+            authority = np.where(opening, np.minimum(authority, room), authority)
+        return authority
+
+    def _signal_authority(self, f_pos, p_pos, coupled) -> np.ndarray:
+        """Distance [m] to the first red signal ahead that binds each follower (numpy)."""
         rel = self.sig_coord - f_pos[:, None]
         ahead = (rel > 0.0) & (rel < self._signal_reach[:, None])
         authority = np.full(len(self.followers), np.inf)
@@ -428,21 +463,60 @@ class VirtualCouplingListener(StepListener):
             # leader has not passed, or a merge signal.
             candidates = ahead & (~passed | self.sig_merge)
             if candidates.any():
-                red = self._signal_red()[self.sig_pair] & candidates
-                contested = red & passed & self.sig_merge
-                if contested.any():
-                    passed = passed & ~self._rivals(contested)
-                binding = red & ~passed
-                to_signal = np.where(binding, self.sig_coord - STOP_LINE_M, np.inf).min(axis=1)
-                authority = to_signal - f_pos
-        if other.any():
-            d0 = self.scenario.controller.d0_m
-            authority = np.where(other, np.minimum(authority, gap - d0), authority)
-        opening = coupled & (f_pos >= self.release_at - OPENING_ZONE_M)
-        if opening.any():
-            # About to be released: open the gap to what SUMO's own following keeps.
-            room = gap - SUMO_RAIL_FOLLOW_MARGIN_M - STOP_LINE_M
-            authority = np.where(opening, np.minimum(authority, room), authority)
+                red = self._signal_red(candidates)
+                authority = self._binding_reds(candidates, passed, red, f_pos)
+        return authority
+
+    def _binding_reds(self, candidates, passed, red, f_pos) -> np.ndarray:
+        red = red[self.sig_pair] & candidates
+        contested = red & passed & self.sig_merge
+        if contested.any():
+            passed = passed & ~self._rivals(contested)
+        binding = red & ~passed
+        to_signal = np.where(binding, self.sig_coord - STOP_LINE_M, np.inf).min(axis=1)
+        return to_signal - f_pos
+
+    def _signal_authority_compiled(self, f_pos, p_pos, coupled) -> np.ndarray:
+        """:meth:`_signal_authority` through :mod:`vc_traci.control.kernel`."""
+        n = len(f_pos)
+        authority = np.full(n, np.inf)
+        if not self._sig_pairs:
+            return authority
+        shape = self.sig_coord.shape
+        cand, passed = np.empty(shape, dtype=bool), np.empty(shape, dtype=bool)
+        need = np.zeros(len(self._sig_pairs) + 1, dtype=bool)
+        count = kernel.signal_candidates(
+            self.sig_coord,
+            self.sig_merge,
+            self.sig_pair,
+            self._signal_reach,
+            f_pos,
+            p_pos,
+            coupled,
+            self._chained,
+            self._pred_follower,
+            self.p_offset,
+            self._chain_depth,
+            cand,
+            passed,
+            need,
+        )
+        if count <= 0:
+            return authority
+        red = self._signal_red_pairs(np.flatnonzero(need[:-1]))
+        contested = kernel.signal_authority(
+            self.sig_coord,
+            self.sig_pair,
+            self.sig_merge,
+            cand,
+            passed,
+            red,
+            f_pos,
+            STOP_LINE_M,
+            authority,
+        )
+        if contested:  # rivals at a merge: asked of SUMO, as in the numpy path
+            return self._binding_reds(cand, passed, red, f_pos)
         return authority
 
     def _update_paths(self) -> None:
@@ -450,7 +524,7 @@ class VirtualCouplingListener(StepListener):
         where their paths diverge ahead: the follower is released before the signal that
         protects the divergence. A predecessor that is not ahead on its follower's path any
         more releases it at once."""
-        c, api = self._c, self.api
+        api = self.api
         off = np.zeros(len(self.followers))
         release_at = np.full(len(self.followers), np.inf)
         diverge_at = release_at.copy()
@@ -460,7 +534,7 @@ class VirtualCouplingListener(StepListener):
             fi, pi = self.route_info[f], self.route_info.get(p)
             if self.p_rows[j] < 0 or (fi is pi and not fi["repeats"]):
                 continue  # one route that passes no edge twice: one frame, offset 0
-            road = self.results[self.p_rows[j]][c.VAR_ROAD_ID]
+            road = self._road(self.p_rows[j])
             if road.startswith(":"):
                 off[j], pending = np.nan, True  # no packet this step; again on the next edge
                 continue
@@ -469,7 +543,7 @@ class VirtualCouplingListener(StepListener):
             if k is None:
                 # Ahead of it on another path. Where it can no longer stop before the next
                 # signal, the follower takes its predecessor's path through (as above).
-                f_road = self.results[self.f_rows[j]][c.VAR_ROAD_ID]
+                f_road = self._road(self.f_rows[j])
                 nxt = self._next_signal(j)
                 # (Too late means it truly cannot stop before it: a train at rest at a
                 # platform, or creeping up to a red, just before a signal is released, not
@@ -495,6 +569,8 @@ class VirtualCouplingListener(StepListener):
                     # holds one route through it, so the follower takes its predecessor's.
                     late.append((f, list(fe[kf:k]) + list(pe[qp:])))
         self.p_offset, self.release_at, self.diverge_at = off, release_at, diverge_at
+        self._any_release = bool(np.isfinite(release_at).any())
+        self._any_diverge = bool(np.isfinite(diverge_at).any())
         self._offset_any = bool(np.any(off != 0.0))
         self._cross = (
             np.array(
@@ -507,6 +583,7 @@ class VirtualCouplingListener(StepListener):
             & np.isfinite(off)
             & (self.p_rows >= 0)
         )
+        self._any_cross = bool(self._cross.any())
         self._offsets_dirty = pending
         taken = []
         for f, edges in late:
@@ -522,7 +599,7 @@ class VirtualCouplingListener(StepListener):
                     "route_taken",
                     f,
                     self.predecessor_of[f],
-                    self.results[i][c.VAR_ROAD_ID],
+                    self._road(i),
                     float(self.position[i]),
                     "too late to part: takes its predecessor's route",
                 )
@@ -539,7 +616,7 @@ class VirtualCouplingListener(StepListener):
         ahead (or to where one of them leaves), they serve the same stations on that stretch,
         and the RBD (5) already holds with a margin, so that handing it from SUMO's authority
         to the RBD barrier changes nothing at once. Logged in ``coupling_events``."""
-        api, cp, c = self.api, self.scenario.coupling, self._c
+        api, cp = self.api, self.scenario.coupling
         d0 = self.scenario.controller.d0_m
         coupled = False
         # A convoy is a chain: a train has at most one follower. (Two followers of one train
@@ -584,7 +661,7 @@ class VirtualCouplingListener(StepListener):
             taken.add(y)
             self._own_dwell.add(x)
             self._hand_over(x, float(self.position[i]))
-            edge = self.results[i][c.VAR_ROAD_ID]
+            edge = self._road(i)
             self.coupling_events.append(
                 (self.time_s, "coupling", x, y, edge, float(self.position[i]), "paths coincide")
             )
@@ -613,7 +690,7 @@ class VirtualCouplingListener(StepListener):
         them ends on the common stretch), whether both stop at the same stations there, and
         y's front in x's route frame [m] (-inf, -inf, False when y is not ahead on x's path)."""
         api = self.api
-        road = self.results[self.row_of[y]][self._c.VAR_ROAD_ID]
+        road = self._road(self.row_of[y])
         if road.startswith(":"):
             return -np.inf, False, -np.inf
         xi, yi = self.route_info[x], self.route_info[y]
@@ -621,7 +698,7 @@ class VirtualCouplingListener(StepListener):
         if k is None:
             return -np.inf, False, -np.inf
         end = xi["index_start"][m] if m < len(xi["edges"]) and q < len(yi["edges"]) else np.inf
-        y_pos = xi["index_start"][k] + self.results[self.row_of[y]][self._c.VAR_LANEPOSITION]
+        y_pos = xi["index_start"][k] + self._lane_pos(self.row_of[y])
         x_pos = float(self.position[self.row_of[x]])
         stretch = (x_pos, end)
 
@@ -644,14 +721,12 @@ class VirtualCouplingListener(StepListener):
         """Followers on another route than their predecessor: the predecessor's position in
         the follower's frame from SUMO's own gap when both are on one lane (the routes' frames
         differ by the junction lanes each took; the gap is SUMO's geometry, exactly)."""
-        leader, road = self._c.VAR_LEADER, self._c.VAR_ROAD_ID
-        res = self.results
         for j in np.flatnonzero(self._cross).tolist():
             f = self.followers[j]
-            lead = res[self.f_rows[j]].get(leader)
+            lead = self._leader_of.get(f)
             # Only on one lane: across a junction SUMO may report a train approaching on a
             # conflicting link as the leader, with the gap to the junction.
-            same_lane = res[self.f_rows[j]][road] == res[self.p_rows[j]][road]
+            same_lane = self._road(self.f_rows[j]) == self._road(self.p_rows[j])
             if same_lane and lead and lead[0] == self.predecessor_of.get(f):
                 front = self.position[self.f_rows[j]] + lead[1] + self.min_gap[f]
                 pred_front = front + self.pred_length_m[j]
@@ -715,7 +790,7 @@ class VirtualCouplingListener(StepListener):
                     api.vehicle.setBusStop(f, sid, duration=duration)
                 except api.TraCIException as err:
                     _log.warning("released %s: stop %s not restored: %s", f, sid, err)
-        edge = self.results[i][self._c.VAR_ROAD_ID]
+        edge = self._road(i)
         pred = self.predecessor_of.pop(f, None)
         self.coupling_events.append((self.time_s, "decoupling", f, pred, edge, pos, reason))
         self.handed_over.discard(f)
@@ -726,13 +801,15 @@ class VirtualCouplingListener(StepListener):
     def _leaders(self):
         """SUMO's leader of each follower on its path within the look-ahead, as masks (another
         train / its predecessor) and the gap to it [m, front to rear, minGap included]."""
-        leader, res = self._c.VAR_LEADER, self.results
-        leads = [res[r].get(leader) or ("", 0.0) for r in self.f_rows.tolist()]
-        ids = np.array([lead[0] for lead in leads], dtype=object)
-        gap = np.fromiter((lead[1] for lead in leads), float, len(leads)) + self._f_min_gap
-        has = ids != ""
-        coupled = has & (ids == self._pred_ids)
-        return has & ~coupled, coupled, gap
+        of, none = self._leader_of, ("", 0.0)
+        leads = [of.get(f) or none for f in self.followers]
+        n = len(leads)
+        gap = np.fromiter((lead[1] for lead in leads), float, n) + self._f_min_gap
+        pred = self.predecessor_of
+        fol = self.followers
+        coupled = np.fromiter((x[0] == pred[f] for x, f in zip(leads, fol, strict=True)), bool, n)
+        other = np.fromiter((x[0] != "" for x in leads), bool, n) & ~coupled
+        return other, coupled, gap
 
     def _convoy_head(self, p_pos: np.ndarray) -> np.ndarray:
         """Front of each follower's convoy leader [m, in the follower's route frame]: its
@@ -866,6 +943,7 @@ class VirtualCouplingListener(StepListener):
                         self._to_release.add(f)
             self.ids = [v for v in self.ids if v not in arrived]
             self.handed_over -= arrived
+            self._leader_watch -= arrived
         for vid in departed:
             self._on_departed(vid)
         self._rebuild_arrays()
@@ -874,26 +952,30 @@ class VirtualCouplingListener(StepListener):
 
     # --- the step -------------------------------------------------------------------------
     def read_state(self) -> None:
-        """Positions along the route, speeds, accelerations of every tracked vehicle."""
-        res = self.api.vehicle.getAllSubscriptionResults()
-        c = self._c
-        rows = [res[v] for v in self.ids]
-        n = len(rows)
-        self.results = rows
-        speed = np.fromiter((r[c.VAR_SPEED] for r in rows), float, n)
-        distance = np.fromiter((r[c.VAR_DISTANCE] for r in rows), float, n)
-        accel = np.fromiter((r[c.VAR_ACCELERATION] for r in rows), float, n)
+        """Positions along the route and speeds of every tracked vehicle, their routes, and
+        SUMO's leader of every vehicle whose leader is watched (followers)."""
+        speed, distance, route_ids, index = self.io.read(self.ids)
         # A vehicle in transit (teleporting) reports SUMO's invalid value for all of these:
         # it becomes NaN here, so it never reaches the math or an output as a number.
-        invalid = (speed == INVALID) | (distance == INVALID) | (accel == INVALID)
+        invalid = (speed == INVALID) | (distance == INVALID)
         if invalid.any():
-            speed[invalid] = distance[invalid] = accel[invalid] = np.nan
-        self.speed, self.position, self.accel = speed, self.base + distance, accel
+            speed[invalid] = distance[invalid] = np.nan
+        self._invalid = invalid
+        self.speed, self.position = speed, self.base + distance
+        self._leader_of = (
+            dict(
+                zip(
+                    self._leader_ids,
+                    self.io.leaders(self._leader_ids, self._leader_rows, LEADER_LOOKAHEAD_M),
+                    strict=True,
+                )
+            )
+            if self._leader_ids
+            else {}
+        )
         # Route changes: a new route id, or a drop of the route index (a rerouter may assign a
         # named route again). Compared in bulk against the last step; per vehicle only when
         # something changed or the rows did.
-        route_ids = [r[c.VAR_ROUTE_ID] for r in rows]
-        index = np.fromiter((r[c.VAR_ROUTE_INDEX] for r in rows), float, n)
         if self._route_rows == self.membership_version:
             drop = index < self._route_index
             changed = []
@@ -916,24 +998,44 @@ class VirtualCouplingListener(StepListener):
         if changed:
             self._on_rerouted(changed)
 
+    def _road(self, row: int) -> str:
+        """The edge (or junction lane, ``:...``) the vehicle of ``row`` is on."""
+        return self.io.road(row, self.ids[row])
+
+    def _lane_pos(self, row: int) -> float:
+        return self.io.lane_pos(row, self.ids[row])
+
+    def accel_of(self, rows: np.ndarray) -> np.ndarray:
+        """SUMO's acceleration of the vehicles of ``rows`` [m/s^2] (NaN in transit)."""
+        rows = np.asarray(rows, dtype=int)
+        accel = self.io.accel([self.ids[r] for r in rows.tolist()], rows)
+        bad = (accel == INVALID) | self._invalid[rows]
+        if bad.any():
+            accel[bad] = np.nan
+        return accel
+
+    @property
+    def accel(self) -> np.ndarray:
+        """Acceleration of every tracked vehicle [m/s^2] (read when asked)."""
+        return self.accel_of(np.arange(len(self.ids)))
+
     def _on_rerouted(self, vids: list[str]) -> None:
         """New routes (rerouters, changeTarget, setRoute from the user's loop): the vehicle's
         route data follow the new route, in coordinates continuous where it is now (speed
         limits, stations, signals and the path to its predecessor all follow)."""
-        c, api, done = self._c, self.api, False
+        api, done = self.api, False
         for v in vids:
             i = self.row_of[v]
-            r = self.results[i]
-            if r[c.VAR_ROAD_ID].startswith(":") or not np.isfinite(self.position[i]):
+            if self._road(i).startswith(":") or not np.isfinite(self.position[i]):
                 self.route_index_of[v] = 1 << 30  # seen again next step
                 self._route_index[i] = 1 << 30
                 self._route_ids[i] = ""
                 continue  # inside a junction: take the new route when on an edge again
             new = self.geometry.route(tuple(api.vehicle.getRoute(v)))
             index = api.vehicle.getRouteIndex(v)
-            delta = float(self.position[i] - (new["index_start"][index] + r[c.VAR_LANEPOSITION]))
+            delta = float(self.position[i] - (new["index_start"][index] + self._lane_pos(i)))
             self.route_info[v] = shifted(new, delta)
-            self.route_id_of[v] = r[c.VAR_ROUTE_ID]
+            self.route_id_of[v] = self._route_ids[i]
             if v in self.stop_ids:  # its remaining stops, on the new route
                 points = self._stop_points(v)
                 ahead = [
@@ -956,13 +1058,13 @@ class VirtualCouplingListener(StepListener):
         if self._all_real:
             r = self.p_rows
             pos = self.position[r] + self.p_offset if self._offset_any else self.position[r]
-            return pos, self.speed[r], self.accel[r], real
+            return pos, self.speed[r], self.accel_of(r), real
         rows = np.where(real, self.p_rows, 0)
         nan = np.full(len(rows), np.nan)
         if len(self.ids):
             pos = np.where(real, self.position[rows] + self.p_offset, nan)
             v = np.where(real, self.speed[rows], nan)
-            a = np.where(real, self.accel[rows], nan)
+            a = np.where(real, self.accel_of(rows), nan)
         else:
             pos, v, a = nan, nan.copy(), nan.copy()
         left = self.has_left & ~real
@@ -991,31 +1093,22 @@ class VirtualCouplingListener(StepListener):
             if self._offsets_dirty:
                 self._update_paths()
             before = len(self.followers)
-            if np.isfinite(self.release_at).any():
+            if self._any_release:
                 self._release_diverging()
-            if len(self.followers) == before and np.isfinite(self.diverge_at).any():
+            if len(self.followers) == before and self._any_diverge:
                 self._release_lagging()  # after the planned releases: they come first
             if len(self.followers) == before and not self._offsets_dirty:
                 break
         if not self.followers:
             self.last_output = None
             return True
-        if self._cross.any():
+        if self._any_cross:
             self._refresh_offsets()
         p_pos, p_v, p_a, _ = self.predecessor_state()
         f_pos, f_v = self.position[self.f_rows], self.speed[self.f_rows]
-        # Speed limits: the track's, with the braking curve to every lower limit ahead (at
-        # SPEED_CURVE_FRACTION of SB, from where the train is after this step), and the vType's.
-        track = self.speed_profile.allowed_speed(
-            f_pos, SPEED_CURVE_FRACTION * self.follower_params.service_brake, f_v * self.dt_s
-        )
-        limit = np.minimum(track, self.follower_max_speed)
         # Movement authority: brake at SB to stop before its end (a speed limit of 0 there).
         authority = self.movement_authority(f_pos, f_v, p_pos)
-        if np.isfinite(authority).any():
-            b = SPEED_CURVE_FRACTION * self.follower_params.service_brake
-            room = np.maximum(authority - f_v * self.dt_s, 0.0)
-            limit = np.minimum(limit, np.sqrt(2.0 * b * room))
+        limit = self._speed_limit(f_pos, f_v, authority)
         res = self.follower_step.step(
             self.time_s,
             f_pos,
@@ -1030,13 +1123,50 @@ class VirtualCouplingListener(StepListener):
         )
         v_new = res.speed_next_mps
         self.follower_steps += len(self.followers)
-        set_speed = self.api.vehicle.setSpeed
-        for vid, speed in zip(self.followers, v_new.tolist(), strict=True):
-            if speed == speed:  # not NaN: a follower without a valid state keeps its command
-                set_speed(vid, speed)
+        # setSpeed holds until changed (speed mode 0 applies it exactly every step), so only a
+        # changed command is sent. NaN: a follower without a valid state keeps its command.
+        changed = np.flatnonzero(v_new != self._sent_mps)
+        if len(changed):
+            set_speed, fol = self.api.vehicle.setSpeed, self.followers
+            for j, speed in zip(changed.tolist(), v_new[changed].tolist(), strict=True):
+                if speed == speed:
+                    set_speed(fol[j], speed)
+                    self._sent_mps[j] = speed
         self.last_command_mps = v_new
         self.last_output, self.last_rx = res.out, res.rx
         return True
+
+    def _speed_limit(self, f_pos, f_v, authority) -> np.ndarray:
+        """The speed limit of the step [m/s]: the track's, with the braking curve to every
+        lower limit ahead (at SPEED_CURVE_FRACTION of SB, from where the train is after this
+        step), the vType's, and the braking curve to the end of the movement authority. Also
+        keeps the track limit in force at each follower (``_track_limit``, for overspeed)."""
+        b = self._curve_decel
+        if self._compiled:
+            prof = self.speed_profile
+            limit, self._track_limit = np.empty(len(f_pos)), np.empty(len(f_pos))
+            kernel.speed_limits(
+                f_pos,
+                f_v,
+                prof.starts_m,
+                prof._ends,
+                prof._limits_sq,
+                prof.limits_mps,
+                b,
+                self.follower_max_speed,
+                authority,
+                self.dt_s,
+                limit,
+                self._track_limit,
+            )
+            return limit
+        self._track_limit = None
+        track = self.speed_profile.allowed_speed(f_pos, b, f_v * self.dt_s)
+        limit = np.minimum(track, self.follower_max_speed)
+        if np.isfinite(authority).any():
+            room = np.maximum(authority - f_v * self.dt_s, 0.0)
+            limit = np.minimum(limit, np.sqrt(2.0 * b * room))
+        return limit
 
     # --- measurements ---------------------------------------------------------------------
     def overspeed_mps(self) -> np.ndarray:
@@ -1044,6 +1174,8 @@ class VirtualCouplingListener(StepListener):
         if not self.followers:
             return np.zeros(0)
         f = self.f_rows
+        if self._track_limit is not None and len(self._track_limit) == len(f):
+            return self.speed[f] - self._track_limit  # computed by the step, at these positions
         return self.speed[f] - self.speed_profile.limit_at(self.position[f])
 
     def rbd_margins(self) -> np.ndarray:

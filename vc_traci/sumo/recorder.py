@@ -32,6 +32,7 @@ from analysis.metrics import (
 
 from ..control import train
 from ..outputs import SUMO_TRAJECTORY_COLUMNS, read_csv_whole_lines
+from . import recorder_kernel as rk
 from .plugin import INVALID, VirtualCouplingListener
 from .routes import station_arrays
 
@@ -155,6 +156,15 @@ class PartialOutputs:
             stream.path.unlink(missing_ok=True)
 
 
+def _extreme(values: np.ndarray, largest: bool):
+    """(min or max over the non-NaN values, whether there is one)."""
+    if rk.AVAILABLE:
+        return rk.finite_extreme(np.asarray(values, dtype=float), largest)
+    if not values.size or np.isnan(values).all():
+        return 0.0, False
+    return (np.nanmax(values) if largest else np.nanmin(values)), True
+
+
 def _valid(values: np.ndarray) -> np.ndarray:
     """SUMO's invalid value (a vehicle in transit) as NaN: it never reaches an output."""
     return np.where(values == INVALID, np.nan, values)
@@ -191,6 +201,7 @@ class RunRecorder:
         self._state: dict[str, list] = {}  # vid -> [next station index, dwelling since]
         self._prev_pos = np.zeros(0)
         self._physics_version = -1
+        self._flags = np.zeros(0, dtype=np.int8)
 
     def _sync(self) -> None:
         vc = self.vc
@@ -205,7 +216,7 @@ class RunRecorder:
         old = getattr(self, "_ids", [])
         prev = dict(zip(old, self._prev_pos.tolist(), strict=False))
         self._prev_pos = np.array(
-            [prev.get(v, p) for v, p in zip(vc.ids, vc.position, strict=False)]
+            [prev.get(v, p) for v, p in zip(vc.ids, vc.position, strict=False)], dtype=float
         )
         self._ids = list(vc.ids)
         self._version = vc.membership_version
@@ -236,15 +247,15 @@ class RunRecorder:
             self._sync()
         t = vc.time_s
         if vc.control and vc.followers:
-            margins = vc.rbd_margins()
-            if margins.size and not np.isnan(margins).all():
-                low = float(np.nanmin(margins))
+            low, found = _extreme(vc.rbd_margins(), False)
+            if found:
+                low = float(low)
                 self.min_margin = min(self.min_margin, low)
                 if low < -vc.scenario.controller.d0_m or self._overlapping:
                     self._count_overlaps()
-            overspeed = vc.overspeed_mps()
-            if overspeed.size and not np.isnan(overspeed).all():
-                self.max_overspeed = max(self.max_overspeed, float(np.nanmax(overspeed)))
+            high, found = _extreme(vc.overspeed_mps(), True)
+            if found:
+                self.max_overspeed = max(self.max_overspeed, float(high))
         n = len(self._ids)
         if n:
             self._stations(t, n)
@@ -275,6 +286,9 @@ class RunRecorder:
         self._overlapping = now
 
     def _stations(self, t: float, n: int) -> None:
+        if rk.AVAILABLE:
+            self._stations_compiled(t, n)
+            return
         vc = self.vc
         k = self._k
         pos, speed = vc.position, vc.speed
@@ -317,21 +331,62 @@ class RunRecorder:
             self._gather()
         self._prev_pos = pos
 
+    def _stations_compiled(self, t: float, n: int) -> None:
+        """:meth:`_stations` through :func:`vc_traci.sumo.recorder_kernel.station_step`."""
+        vc = self.vc
+        if len(self._flags) != n:
+            self._flags = np.zeros(n, dtype=np.int8)
+            self._times = np.empty((3, n))
+        times = self._times
+        flagged = rk.station_step(
+            t,
+            vc.dt_s,
+            vc.position,
+            vc.speed,
+            self._prev_pos,
+            self._start_k,
+            self._end_k,
+            self._line,
+            self._dwell_since,
+            self._stop_pos,
+            self._moving_since,
+            STOPPED_MPS,
+            PLATFORM_TOLERANCE_M,
+            CREEP_M,
+            self._flags,
+            times[0],
+            times[1],
+            times[2],
+        )
+        if not flagged:
+            return
+        flags, k = self._flags, self._k
+        for i in np.flatnonzero(flags & rk.LEAVE).tolist():
+            self.stops.append(
+                (self._sid[i, k[i]], self._ids[i], float(times[0, i]), float(times[1, i]))
+            )
+        for i in np.flatnonzero(flags & rk.PASS).tolist():
+            self.passes.append((self._sid[i, k[i]], self._ids[i], float(times[2, i])))
+        beyond = (flags & rk.BEYOND) != 0
+        if beyond.any():
+            self._next = self._next + beyond
+            self._gather()
+
     def _sample(self, t: float) -> None:
         vc = self.vc
-        c = vc._c
         n = len(self._ids)
         nan = np.full(n, np.nan)
         if self._physics_version != vc.membership_version:
             self._physics = train.TrainArrays.stack([vc.train_of[v] for v in self._ids])
             self._physics_version = vc.membership_version
-        force = self._physics.mass_kg * vc.accel + train.resistance(vc.speed, self._physics)
+        accel = vc.accel  # read for every vehicle only here, at a sample
+        force = self._physics.mass_kg * accel + train.resistance(vc.speed, self._physics)
         sample = {
             "time": np.full(n, t),
             "train": list(self._ids),
             "position": vc.position.copy(),
             "speed": vc.speed.copy(),
-            "acceleration": vc.accel.copy(),
+            "acceleration": accel,
             "force": force,
             "force_ref": nan.copy(),
             "gap": nan.copy(),
@@ -341,8 +396,8 @@ class RunRecorder:
             "pred_accel_rx": nan.copy(),
             "delayed": np.zeros(n, bool),
             "feasible": np.ones(n, bool),
-            "edge": [r[c.VAR_ROAD_ID] for r in vc.results],
-            "lane_pos": _valid(np.array([r[c.VAR_LANEPOSITION] for r in vc.results], float)),
+            "edge": vc.io.roads(),
+            "lane_pos": _valid(vc.io.lane_positions()),
         }
         out = vc.last_output
         if out is not None and vc.followers:

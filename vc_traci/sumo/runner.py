@@ -240,6 +240,7 @@ def run_scenario(
     command_line: list[str] | None = None,
     round_csv: bool = True,
     warmup_s: float = 0.0,
+    listener_options: dict | None = None,
 ) -> RunResult:
     """Simulate ``scenario``; ``vc=False`` leaves every train to SUMO (the baseline).
 
@@ -248,6 +249,8 @@ def run_scenario(
     ``quit_on_end``. ``command_line`` is recorded in summary.json. CSV values are rounded to
     their physical precision (:data:`vc_traci.outputs.DECIMALS`) unless ``round_csv`` is False.
     Station rates count passes after ``warmup_s`` (:func:`analysis.metrics.station_summary`).
+    ``listener_options`` go to :class:`VirtualCouplingListener` (e.g. ``io="subscriptions"``,
+    ``compiled=False``: the numpy reference; results are the same, only the cost differs).
     """
     if gui:
         connection.check_display()
@@ -270,7 +273,9 @@ def run_scenario(
     tidy = rounded if round_csv else (lambda frame: frame)
     convoy_of = scenario.convoy_of
     with _StopRequests() as stop:
-        sim = _simulate(scenario, out_dir, args, vc, gui, progress, stop, tidy, convoy_of)
+        sim = _simulate(
+            scenario, out_dir, args, vc, gui, progress, stop, tidy, convoy_of, listener_options
+        )
         if sim.ended == "interrupted":
             sim.stream.close()
             write_partial(
@@ -298,7 +303,7 @@ class _Simulated(NamedTuple):
     wall_s: float
 
 
-def _simulate(scenario, out_dir, args, vc, gui, progress, stop, tidy, convoy_of):
+def _simulate(scenario, out_dir, args, vc, gui, progress, stop, tidy, convoy_of, options=None):
     """The simulation loop, until no vehicle is expected, the end time, a deadlock or a stop
     request; its outputs streamed to the partial files."""
     stream = ended = None
@@ -308,7 +313,9 @@ def _simulate(scenario, out_dir, args, vc, gui, progress, stop, tidy, convoy_of)
         listener_id = None
         sim_s = 0.0
         try:
-            listener = VirtualCouplingListener(api, scenario, control=vc, colour_convoys=gui)
+            listener = VirtualCouplingListener(
+                api, scenario, control=vc, colour_convoys=gui, **(options or {})
+            )
             listener_id = api.addStepListener(listener)
             stream = PartialOutputs(out_dir, convoy_of, tidy)
             recorder = RunRecorder(listener, scenario.trajectory_every_s, stream)

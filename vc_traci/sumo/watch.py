@@ -14,11 +14,18 @@ from __future__ import annotations
 import numpy as np
 
 from ..config import Scenario
+from . import recorder_kernel as rk
 from .plugin import VirtualCouplingListener
 
 MOVED_M = 0.1  # a vehicle this far [m] from where the quiet spell began has moved
 EXAMPLES = 3  # trains named in the deadlock message
 LISTED = 50  # trains listed in summary.json's "deadlock"
+
+
+def _within(pos: np.ndarray, anchor: np.ndarray, tolerance_m: float) -> bool:
+    if rk.AVAILABLE:
+        return rk.all_within(pos, anchor, tolerance_m)
+    return bool((np.abs(pos - anchor) <= tolerance_m).all())
 
 
 class MotionWatch:
@@ -50,7 +57,7 @@ class MotionWatch:
             self._version = vc.membership_version
             self._anchor, self.quiet_since = pos.copy(), t
             return False
-        if pos.size and not (np.abs(pos - self._anchor) <= MOVED_M).all():  # NaN: moved
+        if pos.size and not _within(pos, self._anchor, MOVED_M):  # NaN: moved
             self._anchor, self.quiet_since = pos.copy(), t
             return False
         if t - self.quiet_since < self.after_s - 1e-9:
@@ -64,9 +71,12 @@ class MotionWatch:
 
     def _report(self, t: float, waiting: list[str]) -> None:
         vc = self.vc
-        road = vc._c.VAR_ROAD_ID
-        results = getattr(vc, "results", [])
-        edges = [r[road] for r in results] if len(results) == len(vc.ids) else [None] * len(vc.ids)
+        try:
+            edges = vc.io.roads()
+        except Exception:  # noqa: BLE001 - a report must not fail on SUMO's state
+            edges = []
+        if len(edges) != len(vc.ids):
+            edges = [None] * len(vc.ids)
         stuck = [
             {"train": vid, "edge": edge, "position_m": round(float(p), 3)}
             for vid, edge, p in zip(vc.ids, edges, vc.position.tolist(), strict=False)

@@ -1,0 +1,78 @@
+"""The fast SUMO path (plain getters, the compiled step, setSpeed only on change) against the
+reference (subscriptions, the numpy step, setSpeed every step): the same run, every output
+identical, on real SUMO. Each run is a child process (libsumo: one simulation per process)."""
+
+from __future__ import annotations
+
+import filecmp
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from vc_traci.control import kernel
+
+ROOT = Path(__file__).resolve().parents[1]
+pytestmark = pytest.mark.skipif(not kernel.AVAILABLE, reason="numba not installed")
+
+CHILD = """
+import dataclasses, json, sys
+from vc_traci.config import load_scenario
+from vc_traci.sumo.runner import run_scenario
+folder, out, end, io, compiled = sys.argv[1:6]
+s = dataclasses.replace(load_scenario(folder), end_s=float(end))
+r = run_scenario(s, out, progress=False, round_csv=False,
+                 listener_options={"io": io, "compiled": compiled == "1"})
+print(json.dumps(r.summary))
+"""
+TABLES = ("trajectory.csv", "stations.csv", "headways.csv", "passes.csv", "couplings.csv")
+SAME = ("wall_s", "realtime_factor", "provenance", "perf")
+
+
+def _run(folder, out, end_s, io, compiled):
+    proc = subprocess.run(
+        [sys.executable, "-c", CHILD, str(folder), str(out), str(end_s), io, str(int(compiled))],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        timeout=300,
+    )
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    return json.loads(proc.stdout.strip().splitlines()[-1])
+
+
+def _assert_same(tmp_path, folder, end_s):
+    fast = _run(folder, tmp_path / "fast", end_s, "getters", True)
+    ref = _run(folder, tmp_path / "ref", end_s, "subscriptions", False)
+    for name in TABLES:
+        a, b = tmp_path / "fast" / name, tmp_path / "ref" / name
+        if b.is_file():
+            assert filecmp.cmp(a, b, shallow=False), name
+    for key in ref:
+        if key not in SAME:
+            assert fast[key] == ref[key], key
+    return fast
+
+
+def test_metro_line_fast_path_is_the_reference(tmp_path):
+    """Through the delay episode (950-1020 s: the channel's queue) and the convoys' stops."""
+    s = _assert_same(tmp_path, ROOT / "sumo_scenarios" / "metro_line", 1100.0)
+    assert s["collisions"] == 0 and s["perf"]["follower_steps"] > 40_000
+
+
+def test_dynamic_circuit_fast_path_is_the_reference(tmp_path):
+    """Merges, reroutes, couplings and releases (circuit seed 2 with dynamic coupling)."""
+    sys.path.insert(0, str(ROOT / "tools"))
+    try:
+        from make_circuit import write_circuit
+    finally:
+        sys.path.remove(str(ROOT / "tools"))
+    folder = write_circuit(tmp_path / "circuit", n_trains=30, seed=2)
+    text = (folder / "vc.toml").read_text()
+    (folder / "vc.toml").write_text(
+        text[: text.index("[convoys]")] + '[coupling]\nmode = "dynamic"\n'
+    )
+    s = _assert_same(tmp_path, folder, 1500.0)
+    assert s["couplings"] > 10 and s["decouplings"] > 0

@@ -1,0 +1,161 @@
+"""How the listener reads SUMO each step: plain getters (libsumo) or subscriptions (traci).
+
+Measured on libsumo 1.28 (``vc_traci bench-scale``, README): a getter costs ~0.16 us, while
+subscribing 7 variables of every vehicle roughly doubles SUMO's own step and
+``getAllSubscriptionResults`` plus walking its dicts costs 2-5 us per vehicle-step. Through
+traci's socket each getter is a round trip, so there subscriptions win by far. Both readers
+return the same values (SUMO's state after the step); only their cost differs.
+
+Each step the listener needs speed, odometer, route id and route index of every tracked vehicle,
+the acceleration of the predecessors and SUMO's leader of each follower. Edge and lane position
+are read only where needed (a trajectory sample, a route change, a coupling check).
+"""
+
+from __future__ import annotations
+
+from itertools import repeat
+
+import numpy as np
+
+
+def constants(api):
+    return api.constants if hasattr(api, "constants") else __import__("traci").constants
+
+
+def is_libsumo(api) -> bool:
+    return getattr(api, "__name__", "").split(".")[0] == "libsumo"
+
+
+class GetterReader:
+    """libsumo: one getter per value needed, no subscriptions."""
+
+    subscribes = False
+
+    def __init__(self, api):
+        v = api.vehicle
+        self._speed, self._distance = v.getSpeed, v.getDistance
+        self._accel, self._route_id, self._route_index = (
+            v.getAcceleration,
+            v.getRouteID,
+            v.getRouteIndex,
+        )
+        self._road, self._lane_pos, self._leader = v.getRoadID, v.getLanePosition, v.getLeader
+        self._tls_state = api.trafficlight.getRedYellowGreenState
+        self._ids: list[str] = []
+
+    def track(self, vid: str) -> None:
+        pass
+
+    def watch_leader(self, vid: str, distance_m: float) -> None:
+        pass
+
+    def watch_signal(self, tls: str) -> None:
+        pass
+
+    def read(self, ids: list[str]):
+        """(speed [m/s], odometer [m], route ids, route indices) of ``ids``."""
+        self._ids = ids
+        n = len(ids)
+        speed = np.fromiter(map(self._speed, ids), float, n)
+        distance = np.fromiter(map(self._distance, ids), float, n)
+        route_ids = list(map(self._route_id, ids))
+        index = np.fromiter(map(self._route_index, ids), float, n)
+        return speed, distance, route_ids, index
+
+    def accel(self, ids, rows) -> np.ndarray:
+        """Acceleration [m/s^2] of ``ids`` (at ``rows`` of the last read)."""
+        return np.fromiter(map(self._accel, ids), float, len(ids))
+
+    def road(self, row: int, vid: str) -> str:
+        return self._road(vid)
+
+    def lane_pos(self, row: int, vid: str) -> float:
+        return self._lane_pos(vid)
+
+    def roads(self) -> list[str]:
+        return list(map(self._road, self._ids))
+
+    def lane_positions(self) -> np.ndarray:
+        return np.fromiter(map(self._lane_pos, self._ids), float, len(self._ids))
+
+    def leaders(self, fids, rows, distance_m: float) -> list:
+        return list(map(self._leader, fids, repeat(distance_m)))
+
+    def signal_states(self, tls: list[str]) -> list[str]:
+        return list(map(self._tls_state, tls))
+
+
+class SubscriptionReader:
+    """traci (sumo-gui, a user's own TraCI loop): every value through subscriptions."""
+
+    subscribes = True
+
+    def __init__(self, api):
+        self.api = api
+        c = self.c = constants(api)
+        self.vars = [
+            c.VAR_SPEED,
+            c.VAR_DISTANCE,
+            c.VAR_ACCELERATION,
+            c.VAR_ROAD_ID,
+            c.VAR_LANEPOSITION,
+            c.VAR_ROUTE_ID,
+            c.VAR_ROUTE_INDEX,
+        ]
+        self.rows: list[dict] = []
+
+    def track(self, vid: str) -> None:
+        self.api.vehicle.subscribe(vid, self.vars)
+
+    def watch_leader(self, vid: str, distance_m: float) -> None:
+        self.api.vehicle.subscribeLeader(vid, distance_m)
+
+    def watch_signal(self, tls: str) -> None:
+        self.api.trafficlight.subscribe(tls, [self.c.TL_RED_YELLOW_GREEN_STATE])
+
+    def read(self, ids: list[str]):
+        res = self.api.vehicle.getAllSubscriptionResults()
+        c = self.c
+        rows = self.rows = [res[v] for v in ids]
+        n = len(rows)
+        speed = np.fromiter((r[c.VAR_SPEED] for r in rows), float, n)
+        distance = np.fromiter((r[c.VAR_DISTANCE] for r in rows), float, n)
+        self._accel_all = np.fromiter((r[c.VAR_ACCELERATION] for r in rows), float, n)
+        route_ids = [r[c.VAR_ROUTE_ID] for r in rows]
+        index = np.fromiter((r[c.VAR_ROUTE_INDEX] for r in rows), float, n)
+        return speed, distance, route_ids, index
+
+    def accel(self, ids, rows) -> np.ndarray:
+        return self._accel_all[rows]
+
+    def road(self, row: int, vid: str) -> str:
+        return self.rows[row][self.c.VAR_ROAD_ID]
+
+    def lane_pos(self, row: int, vid: str) -> float:
+        return self.rows[row][self.c.VAR_LANEPOSITION]
+
+    def roads(self) -> list[str]:
+        return [r[self.c.VAR_ROAD_ID] for r in self.rows]
+
+    def lane_positions(self) -> np.ndarray:
+        return np.array([r[self.c.VAR_LANEPOSITION] for r in self.rows], dtype=float)
+
+    def leaders(self, fids, rows, distance_m: float) -> list:
+        leader, res = self.c.VAR_LEADER, self.rows
+        return [res[r].get(leader) for r in rows]
+
+    def signal_states(self, tls: list[str]) -> list[str]:
+        res = self.api.trafficlight.getAllSubscriptionResults()
+        var = self.c.TL_RED_YELLOW_GREEN_STATE
+        return [res[t][var] for t in tls]
+
+
+def make_reader(api, io: str = "auto"):
+    """``auto``: getters on libsumo, subscriptions elsewhere; or ``getters`` / ``subscriptions``."""
+    if io == "auto":
+        io = "getters" if is_libsumo(api) else "subscriptions"
+    if io == "getters":
+        return GetterReader(api)
+    if io == "subscriptions":
+        return SubscriptionReader(api)
+    raise ValueError(f"io must be 'auto', 'getters' or 'subscriptions', got {io!r}")
