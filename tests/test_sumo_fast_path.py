@@ -24,7 +24,8 @@ from vc_traci.sumo.runner import run_scenario
 folder, out, end, io, compiled = sys.argv[1:6]
 s = dataclasses.replace(load_scenario(folder), end_s=float(end))
 r = run_scenario(s, out, progress=False, round_csv=False,
-                 listener_options={"io": io, "compiled": compiled == "1"})
+                 listener_options={"io": io, "compiled": compiled == "1",
+                                   "resend_every_step": compiled != "1"})
 print(json.dumps(r.summary))
 """
 TABLES = ("trajectory.csv", "stations.csv", "headways.csv", "passes.csv", "couplings.csv")

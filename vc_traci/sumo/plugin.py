@@ -116,6 +116,12 @@ class VirtualCouplingListener(StepListener):
     reads, so timings compare like with like). ``delay_model`` replaces the scenario's delay
     episodes by any model of :mod:`vc_traci.control.channel` (links: followers in handover order).
     With ``control=True`` SUMO must run without teleports (``--time-to-teleport -1``).
+
+    How it runs, not what it computes (the results are the same): ``io`` reads SUMO through
+    plain getters (``auto`` on libsumo) or subscriptions (``auto`` on traci);
+    ``compiled=False`` runs the numpy reference of the control step instead of
+    :mod:`vc_traci.control.kernel`; ``resend_every_step`` sends every follower's speed every
+    step instead of only when it changed (SUMO holds a command until it is changed).
     """
 
     @property
@@ -136,6 +142,7 @@ class VirtualCouplingListener(StepListener):
         colour_convoys: bool = False,
         io: str = "auto",
         compiled: bool | None = None,
+        resend_every_step: bool = False,
     ):
         super().__init__()
         self.api = api
@@ -209,6 +216,8 @@ class VirtualCouplingListener(StepListener):
         self.last_rx = None
         self.last_command_mps = np.zeros(0)
         self._sent_mps = np.zeros(0)
+        self._resend: set[str] = set()  # followers whose command SUMO dropped
+        self._resend_every_step = resend_every_step
         self.time_s = 0.0
         self.position = self.speed = np.zeros(0)
         self._invalid = np.zeros(0, dtype=bool)
@@ -996,6 +1005,9 @@ class VirtualCouplingListener(StepListener):
         self._route_ids, self._route_index = route_ids, index
         self._route_rows = self.membership_version
         if changed:
+            # SUMO drops a vehicle's speed command when its route is replaced (a rerouter, a
+            # setRoute): send it again before the next move.
+            self._resend.update(changed)
             self._on_rerouted(changed)
 
     def _road(self, row: int) -> str:
@@ -1043,12 +1055,34 @@ class VirtualCouplingListener(StepListener):
                     for sid, d in self.stop_ids[v]
                     if points.get(sid, -1) > self.position[i]
                 ]
+                if v in self.handed_over:
+                    ahead = self._take_sumo_stops(v, ahead, points, float(self.position[i]))
                 self.stop_ids[v] = ahead
                 self.stop_plan[v] = self._plan(v, ahead)
                 self._stop_state.pop(v, None)
             done = True
         if done:
             self._rebuild_arrays()
+
+    def _take_sumo_stops(self, v: str, ahead: list, points: dict, position_m: float) -> list:
+        """A follower's new route (a rerouter's named route) brings SUMO stops along. SUMO's
+        stops override setSpeed, so, as at the hand-over, the controller's plan takes them
+        over (in route order) and SUMO's are removed."""
+        api = self.api
+        sumo_stops = api.vehicle.getStops(v)
+        if not sumo_stops:
+            return ahead
+        have = {sid for sid, _ in ahead}
+        extra = [
+            (st.stoppingPlaceID, st.duration)
+            for st in sumo_stops
+            if st.stoppingPlaceID in points
+            and st.stoppingPlaceID not in have
+            and points[st.stoppingPlaceID] > position_m
+        ]
+        while api.vehicle.getStops(v):
+            api.vehicle.replaceStop(v, 0, "")
+        return sorted(ahead + extra, key=lambda stop: points[stop[0]])
 
     def predecessor_state(self):
         """(position, speed, accel) each follower's predecessor sends. One that has left the
@@ -1125,7 +1159,14 @@ class VirtualCouplingListener(StepListener):
         self.follower_steps += len(self.followers)
         # setSpeed holds until changed (speed mode 0 applies it exactly every step), so only a
         # changed command is sent. NaN: a follower without a valid state keeps its command.
-        changed = np.flatnonzero(v_new != self._sent_mps)
+        if self._resend_every_step:  # the reference behaviour
+            changed = np.flatnonzero(v_new == v_new)
+        else:
+            changed = v_new != self._sent_mps
+            if self._resend:
+                changed |= np.fromiter((f in self._resend for f in self.followers), bool)
+                self._resend.clear()
+            changed = np.flatnonzero(changed)
         if len(changed):
             set_speed, fol = self.api.vehicle.setSpeed, self.followers
             for j, speed in zip(changed.tolist(), v_new[changed].tolist(), strict=True):
