@@ -109,6 +109,111 @@ def _check_no_teleports(api, source: str | None = None) -> None:
             )
 
 
+class _Rows:
+    """vid -> row of the listener's tracked arrays. Rows follow departure order, so the
+    departure numbers are sorted and a lookup is a binary search: nothing to rebuild when
+    vehicles come or go."""
+
+    def __init__(self, listener):
+        self._vc = listener
+
+    def get(self, vid: str, default=None):
+        seq = self._vc._seq_of.get(vid)
+        if seq is None:
+            return default
+        order = self._vc._seq
+        i = int(np.searchsorted(order, seq))
+        return i if i < len(order) and order[i] == seq else default
+
+    def __getitem__(self, vid: str) -> int:
+        i = self.get(vid)
+        if i is None:
+            raise KeyError(vid)
+        return i
+
+    def __contains__(self, vid: str) -> bool:
+        return self.get(vid) is not None
+
+
+# The follower arrays: name -> (dtype, padding of a 2-D column, or None for a 1-D one).
+FOLLOWER_COLUMNS = {
+    "f_seq": (np.int64, None),
+    "p_seq": (np.int64, None),
+    "max_speed": (float, None),
+    "min_gap": (float, None),
+    "pred_id": (object, None),
+    "same_route": (bool, None),
+    "simple": (bool, None),
+    "virtual_front": (float, None),
+    "gone0": (float, None),
+    "gone1": (float, None),
+    "gone2": (float, None),
+    "pred_length": (float, None),
+    "pred_eb": (float, None),
+    **{name: (float, None) for name in train.TrainArrays._fields},
+    "lim_start": (float, np.inf),
+    "lim_value": (float, 0.0),
+    "sig_coord": (float, np.inf),
+    "sig_pair": (np.int64, -1),
+    "sig_merge": (bool, False),
+}
+
+
+def _empty_columns() -> dict:
+    return {
+        k: np.zeros((0, 1) if pad is not None else 0, dtype=dt)
+        for k, (dt, pad) in FOLLOWER_COLUMNS.items()
+    }
+
+
+def _take(column: np.ndarray, rows: np.ndarray) -> np.ndarray:
+    return column[rows]
+
+
+def _padded_block(values: list, name: str, width: int) -> np.ndarray:
+    dtype, pad = FOLLOWER_COLUMNS[name]
+    block = np.full((len(values), width), pad, dtype=dtype)
+    for i, v in enumerate(values):
+        block[i, : len(v)] = v
+    return block
+
+
+def _widen(column: np.ndarray, name: str, width: int) -> np.ndarray:
+    if column.shape[1] >= width:
+        return column
+    dtype, pad = FOLLOWER_COLUMNS[name]
+    extra = np.full((column.shape[0], width - column.shape[1]), pad, dtype=dtype)
+    return np.concatenate([column, extra], axis=1)
+
+
+def _append_rows(cols: dict, rows: list[dict]) -> None:
+    """Append follower rows (dicts from ``_follower_row``) to the columns, in place."""
+    for name, (dtype, pad) in FOLLOWER_COLUMNS.items():
+        values = [r[name] for r in rows]
+        if pad is None:
+            block = np.array(values, dtype=dtype)
+            if dtype is object:  # np.array would split sequences; ids are strings
+                block = np.empty(len(values), dtype=object)
+                block[:] = values
+            cols[name] = np.concatenate([cols[name], block])
+        else:
+            width = max([cols[name].shape[1]] + [len(v) for v in values])
+            cols[name] = np.concatenate(
+                [_widen(cols[name], name, width), _padded_block(values, name, width)]
+            )
+
+
+def _set_row(cols: dict, j: int, row: dict) -> None:
+    """Replace follower row ``j`` of the columns, in place (widening padded ones)."""
+    for name, (_, pad) in FOLLOWER_COLUMNS.items():
+        if pad is None:
+            cols[name][j] = row[name]
+        else:
+            width = max(cols[name].shape[1], len(row[name]))
+            cols[name] = _widen(cols[name], name, width)
+            cols[name][j] = _padded_block([row[name]], name, width)[0]
+
+
 class VirtualCouplingListener(StepListener):
     """A TraCI step listener running every VC follower of ``scenario`` in one batch.
 
@@ -180,7 +285,26 @@ class VirtualCouplingListener(StepListener):
         self.route_index_of: dict[str, int] = {}  # a rerouter may keep the id: the index drops
         self._route_ids: list[str] = []  # per row, as last read
         self._route_index = np.zeros(0)
-        self._route_rows = -1  # membership version the two above are aligned with
+        # Rows of the tracked arrays follow departure order: each vehicle's departure number
+        # (``_seq_of``) makes ``row_of`` a binary search over ``_seq``, with nothing to rebuild
+        # when vehicles come or go.
+        self._seq_of: dict[str, int] = {}
+        self._next_seq = 0
+        self._seq = np.zeros(0, dtype=np.int64)
+        self.base = np.zeros(0)
+        self.row_of = _Rows(self)
+        self.rows_version = 0  # tracked rows changed (arrivals, departures)
+        self.rows_change: tuple | None = None  # (kept rows mask, vehicles appended) of the last
+        self.route_version = 0  # a tracked vehicle's route changed
+        self.rerouted: list[str] = []  # ... these, at route_version
+        # Followers whose row changes in place (a new route, its predecessor came or went),
+        # and those handed over or dropped since the last rebuild.
+        self._dirty: set[str] = set()
+        self._added: list[str] = []
+        self._dropped: set[str] = set()
+        self.follower_of: dict[str, str] = {}  # predecessor -> its follower (one at most)
+        self._pair_index: dict[tuple[str, int], int] = {}  # (signal, link) -> index, append-only
+        self._sig_pairs: list[tuple[str, int]] = []
         # Couplings and decouplings: (time [s], event, follower, predecessor, edge, position [m]).
         self.coupling_events: list[tuple] = []
         self._subscribed_signals: set[str] = set()
@@ -227,6 +351,9 @@ class VirtualCouplingListener(StepListener):
         self._leader_ids: list[str] = []
         self._leader_rows: list[int] = []
         self._leader_of: dict = {}
+        self._f_cols = _empty_columns()
+        self._follower_set: set[str] = set()
+        self._delay_followers = {d.follower for d in scenario.delays}
         self._rebuild_arrays()
 
     # --- membership -----------------------------------------------------------------------
@@ -234,7 +361,11 @@ class VirtualCouplingListener(StepListener):
         api = self.api
         self.io.track(vid)
         self.ids.append(vid)
+        self._seq_of[vid] = self._next_seq
+        self._next_seq += 1
         self.route_info[vid] = self.geometry.route(tuple(api.vehicle.getRoute(vid)))
+        if vid in self.follower_of:  # its follower now has a predecessor on the network
+            self._dirty.add(self.follower_of[vid])
         self.route_id_of[vid] = api.vehicle.getRouteID(vid)
         # Route coordinate at departure (the odometer starts at 0 there): the start of the
         # departure edge along the route (departEdge may be a later one) + the lane position.
@@ -276,6 +407,9 @@ class VirtualCouplingListener(StepListener):
         self.stop_plan[vid] = self._plan(vid, self.stop_ids[vid])
         self.io.watch_leader(vid, LEADER_LOOKAHEAD_M)
         self._leader_watch.add(vid)
+        self._added.append(vid)
+        self._dropped.discard(vid)
+        self.follower_of[self.predecessor_of[vid]] = vid
         while api.vehicle.getStops(vid):
             api.vehicle.replaceStop(vid, 0, "")
         self.handed_over.add(vid)
@@ -290,22 +424,112 @@ class VirtualCouplingListener(StepListener):
         return [(at[sid][1], d, at[sid][0]) for sid, d in stops]
 
     def _rebuild_arrays(self) -> None:
-        """Recompute row indices after vehicles came or went (rare; not per step)."""
-        self.row_of = {v: i for i, v in enumerate(self.ids)}
-        self._leader_ids = [v for v in self.ids if v in self._leader_watch]
-        self._leader_rows = [self.row_of[v] for v in self._leader_ids]
-        self.base = np.array([self.base_m[v] for v in self.ids], dtype=float)
-        old = {f: i for i, f in enumerate(self.followers)}
-        new_followers = [v for v in self.ids if v in self.handed_over]
-        keep = [f for f in new_followers if f in old]
-        added = [f for f in new_followers if f not in old]
-        kept = np.array([old[f] for f in keep], dtype=int)
+        """Bring the follower arrays up to date after followers were handed over or dropped,
+        rerouted, or their predecessors came or went. Rows of kept followers are kept (numpy
+        takes), only new and changed followers' rows are computed, so the cost does not grow
+        with the number of trains (the stop table of the ``sequential`` policy is the
+        exception: rebuilt whole, it is small)."""
+        self._leader_ids = list(self._leader_watch)  # any order: read into a dict
+        if self.io.subscribes:
+            self._leader_rows = [self.row_of[v] for v in self._leader_ids]
+        old_followers = self.followers
+        dropped = self._dropped | {f for f in self._added if f not in self.handed_over}
+        if dropped:
+            gone_seq = np.fromiter((self._seq_of[f] for f in dropped), np.int64, len(dropped))
+            keep = ~np.isin(self._f_cols["f_seq"], gone_seq)
+        else:
+            keep = np.ones(len(old_followers), dtype=bool)
+        current = self._follower_set - dropped
+        added = [
+            f for f in dict.fromkeys(self._added) if f in self.handed_over and f not in current
+        ]
+        self._added, self._dropped = [], set()
+        kept = np.flatnonzero(keep)
         self.follower_step.resize(kept, len(added))
         # The speed each follower was last commanded (SUMO holds it); NaN: none yet.
         self._sent_mps = np.concatenate([self._sent_mps[kept], np.full(len(added), np.nan)])
-        self.followers = keep + added
-        link_of = {f: j for j, f in enumerate(self.followers)}
+        if len(kept) != len(old_followers):
+            self.followers = [old_followers[j] for j in kept.tolist()]
+        else:
+            self.followers = list(old_followers)
+        self.followers += added
+        self._follower_set = current | set(added)
+        self.p_offset = np.concatenate([self.p_offset[kept], np.zeros(len(added))])
+        cols = self._f_cols = {k: _take(v, kept) for k, v in self._f_cols.items()}
+        new = set(added)
+        dirty = [f for f in self._dirty if f in self._follower_set and f not in new]
+        self._dirty = set()
+        for f in dirty:
+            _set_row(cols, self.followers.index(f), self._follower_row(f))
+        if added:
+            _append_rows(cols, [self._follower_row(f) for f in added])
+        self._derive_follower_arrays()
+
+    def _follower_row(self, f: str) -> dict:
+        """Everything about follower ``f`` that changes only with its route, its predecessor
+        or the predecessor's route: one row of the follower arrays."""
+        info, pred = self.route_info[f], self.predecessor_of[f]
+        pred_info = self.route_info.get(pred)
+        ft, pt = self.train_of[f], self._train_of_id(pred)
+        signals = info["signals"]
+        pair_index = self._pair_index
+        for _, t, k in signals:
+            if (t, int(k)) not in pair_index:
+                pair_index[(t, int(k))] = len(self._sig_pairs)
+                self._sig_pairs.append((t, int(k)))
+                if t not in self._subscribed_signals:
+                    self.io.watch_signal(t)
+                    self._subscribed_signals.add(t)
+        merges = self.geometry.merge_signals
+        gone = self.gone.get(pred, (np.nan,) * 3)
+        row = {
+            "f_seq": self._seq_of[f],
+            "p_seq": self._seq_of[pred] if pred in self.row_of else -1,
+            "max_speed": self.max_speed[f],
+            "min_gap": self.min_gap[f],
+            "pred_id": pred,
+            "same_route": pred_info is info,
+            # One route that passes no edge twice: one frame, offset 0 (``_update_paths``).
+            "simple": pred_info is info and not info["repeats"],
+            # A predecessor that has left the network keeps running, as far as its follower
+            # knows, at the speed it left with (at least standing beyond the end of the
+            # follower's route): the follower runs out behind it without braking for a phantom
+            # stop.
+            "virtual_front": info["end"]
+            + self.scenario.controller.d0_m
+            + VIRTUAL_STOP_MARGIN_M
+            + pt.length_m,
+            "gone0": gone[0],
+            "gone1": gone[1],
+            "gone2": gone[2],
+            "pred_length": pt.length_m,
+            "pred_eb": pt.emergency_brake,
+            "lim_start": [a for a, _ in info["limits"]],
+            "lim_value": [b for _, b in info["limits"]],
+            "sig_coord": [c for c, _, _ in signals],
+            "sig_pair": [pair_index[(t, int(k))] for _, t, k in signals],
+            "sig_merge": [(t, int(k)) in merges for _, t, k in signals],
+        }
+        for name in train.TrainArrays._fields:
+            row[name] = getattr(ft, name)
+        return row
+
+    def _derive_follower_arrays(self) -> None:
+        """The arrays the step uses, from the follower columns (numpy only)."""
+        cols, n = self._f_cols, len(self.followers)
+        self.follower_max_speed = cols["max_speed"]
+        self._f_min_gap = cols["min_gap"]
+        self._pred_ids = cols["pred_id"]
+        self._simple = cols["simple"]
+        self._same_route = cols["same_route"]
+        self.virtual_front = cols["virtual_front"]
+        self.gone_state = np.vstack([cols["gone0"], cols["gone1"], cols["gone2"]])
+        self.has_left = np.isfinite(self.gone_state[0])
+        self.f_rows = self._rows_of_seq(cols["f_seq"])
+        self.p_rows = self._rows_of_seq(cols["p_seq"])
+        self._all_real = bool(np.all(self.p_rows >= 0)) and len(self.ids) > 0
         if self._delay_model is None:
+            link_of = {f: j for j, f in enumerate(self.followers) if f in self._delay_followers}
             self.channel.set_delays(
                 DelayEpisodes(
                     [
@@ -315,67 +539,38 @@ class VirtualCouplingListener(StepListener):
                     ]
                 )
             )
-        self.follower_max_speed = np.array([self.max_speed[f] for f in self.followers], float)
-        self.f_rows = np.array([self.row_of[f] for f in self.followers], dtype=int)
-        self.p_rows = np.array(
-            [self.row_of.get(self.predecessor_of[f], -1) for f in self.followers], dtype=int
+        self.speed_profile = SpeedProfile(cols["lim_start"], cols["lim_value"])
+        self.sig_coord, self.sig_pair, self.sig_merge = (
+            cols["sig_coord"],
+            cols["sig_pair"],
+            cols["sig_merge"],
         )
-        self._all_real = bool(np.all(self.p_rows >= 0)) and len(self.ids) > 0
-        self.speed_profile = SpeedProfile(
-            *padded([self.route_info[f]["limits"] for f in self.followers], (np.inf, 0.0))
-        )
-        self._rebuild_signals()
-        index = {f: j for j, f in enumerate(self.followers)}
-        self._pred_follower = np.array(
-            [index.get(self.predecessor_of[f], -1) for f in self.followers], dtype=int
-        )
+        # The predecessor's index among the followers (-1: it is not one).
+        inverse = np.full(len(self.ids) + 1, -1, dtype=int)
+        inverse[self.f_rows] = np.arange(n)
+        self._pred_follower = np.where(self.p_rows >= 0, inverse[self.p_rows], -1)
         self._chained = self._pred_follower >= 0
-        self._pred_ids = np.array([self.predecessor_of[f] for f in self.followers], dtype=object)
-        self._f_min_gap = np.array([self.min_gap[f] for f in self.followers], dtype=float)
         # Followers between a follower and its convoy's leader, at most (the chain's depth).
-        depth = {}
-        for f in self.followers:
-            k, v, seen = 0, f, {f}
-            while self.predecessor_of.get(v) in index and self.predecessor_of[v] not in seen:
-                v = self.predecessor_of[v]
-                seen.add(v)
-                k += 1
-            depth[f] = k
-        self._chain_depth = max(depth.values(), default=0)
+        depth, link = 0, np.where(self._chained, self._pred_follower, -1)
+        while (link >= 0).any() and depth < n:
+            depth += 1
+            link = np.where(link >= 0, self._pred_follower[np.maximum(link, 0)], -1)
+        self._chain_depth = depth
         self._offsets_dirty = True
-        self.p_offset = np.zeros(len(self.followers))
         self._offset_any = False
-        self._cross = np.zeros(len(self.followers), dtype=bool)
-        self.release_at = np.full(len(self.followers), np.inf)
+        self._cross = np.zeros(n, dtype=bool)
+        self.release_at = np.full(n, np.inf)
         self.diverge_at = self.release_at.copy()  # follower coordinate where the paths part
         self._any_cross = self._any_release = self._any_diverge = False
         self._track_limit = None
-        self._curve_decel = None
-        # A predecessor that has left the network keeps running, as far as its follower knows,
-        # at the speed it left with (at least standing beyond the end of the follower's route):
-        # the follower runs out behind it without braking for a phantom stop.
-        pred_train = [self._train_of_id(self.predecessor_of[f]) for f in self.followers]
-        self.virtual_front = np.array(
-            [
-                self.route_info[f]["end"]
-                + self.scenario.controller.d0_m
-                + VIRTUAL_STOP_MARGIN_M
-                + t.length_m
-                for f, t in zip(self.followers, pred_train, strict=True)
-            ],
-            dtype=float,
-        )
-        gone = [self.gone.get(self.predecessor_of[f], (np.nan,) * 3) for f in self.followers]
-        self.gone_state = np.array(gone, dtype=float).reshape(len(self.followers), 3).T
-        self.has_left = np.isfinite(self.gone_state[0])
         # Heterogeneous convoys: every follower and predecessor has its own vType's physics.
-        self.follower_params = train.TrainArrays.stack([self.train_of[f] for f in self.followers])
+        self.follower_params = train.TrainArrays(*(cols[k] for k in train.TrainArrays._fields))
         # Only signals within the braking reach at maximum speed can bind a step [m].
         b = self._curve_decel = SPEED_CURVE_FRACTION * self.follower_params.service_brake
         v_max = self.follower_max_speed
         self._signal_reach = v_max * v_max / (2.0 * b) + 2.0 * v_max * self.dt_s + STOP_LINE_M
-        self.pred_length_m = np.array([t.length_m for t in pred_train], dtype=float)
-        self.pred_emergency_brake = np.array([t.emergency_brake for t in pred_train], dtype=float)
+        self.pred_length_m = cols["pred_length"]
+        self.pred_emergency_brake = cols["pred_eb"]
         self.controller.set_followers(
             self.follower_params, self.pred_length_m, self.pred_emergency_brake
         )
@@ -385,34 +580,12 @@ class VirtualCouplingListener(StepListener):
             self.stops = None
         self.membership_version += 1
 
-    def _rebuild_signals(self) -> None:
-        """Rail signals along every follower's route as padded arrays (stop line coordinate,
-        index into the distinct (signal, link) pairs, merge flag); new signals are subscribed
-        to their state."""
-        rows = [self.route_info[f]["signals"] for f in self.followers]
-        coord, tls, link = padded(rows, (np.inf, "", 0.0))
-        pairs = sorted({(t, int(k)) for r in rows for _, t, k in r})
-        index = {pair: u for u, pair in enumerate(pairs)}
-        self.sig_coord = coord
-        self.sig_pair = np.array(
-            [
-                [index.get((t, int(k)), len(pairs)) for t, k in zip(tr, kr, strict=True)]
-                for tr, kr in zip(tls, link, strict=True)
-            ],
-            dtype=int,
-        ).reshape(coord.shape)
-        merges = self.geometry.merge_signals
-        self.sig_merge = np.array(
-            [
-                [(t, int(k)) in merges for t, k in zip(tr, kr, strict=True)]
-                for tr, kr in zip(tls, link, strict=True)
-            ],
-            dtype=bool,
-        ).reshape(coord.shape)
-        self._sig_pairs = pairs
-        for t in sorted({t for t, _ in pairs} - self._subscribed_signals):
-            self.io.watch_signal(t)
-            self._subscribed_signals.add(t)
+    def _rows_of_seq(self, seq: np.ndarray) -> np.ndarray:
+        """Rows of the tracked vehicles with departure numbers ``seq`` (-1: not tracked)."""
+        at = np.searchsorted(self._seq, seq)
+        ok = (seq >= 0) & (at < len(self._seq))
+        ok[ok] = self._seq[at[ok]] == seq[ok]
+        return np.where(ok, at, -1)
 
     def _signal_red(self, candidates: np.ndarray) -> np.ndarray:
         """Per distinct (signal, link) pair: does it stop a train now? (plus a False pad).
@@ -421,7 +594,7 @@ class VirtualCouplingListener(StepListener):
         if not self._sig_pairs:
             return np.zeros(1, dtype=bool)
         wanted = np.unique(self.sig_pair[candidates])
-        return self._signal_red_pairs(wanted[wanted < len(self._sig_pairs)])
+        return self._signal_red_pairs(wanted[wanted >= 0])
 
     def _signal_red_pairs(self, wanted: np.ndarray) -> np.ndarray:
         """:meth:`_signal_red` of the pairs with indices ``wanted``."""
@@ -538,11 +711,12 @@ class VirtualCouplingListener(StepListener):
         release_at = np.full(len(self.followers), np.inf)
         diverge_at = release_at.copy()
         pending, off_path, late = False, [], []
-        for j, f in enumerate(self.followers):
+        # One route that passes no edge twice: one frame, offset 0 (``simple``); only the
+        # other pairs are looked at.
+        for j in np.flatnonzero((self.p_rows >= 0) & ~self._simple).tolist():
+            f = self.followers[j]
             p = self.predecessor_of[f]
             fi, pi = self.route_info[f], self.route_info.get(p)
-            if self.p_rows[j] < 0 or (fi is pi and not fi["repeats"]):
-                continue  # one route that passes no edge twice: one frame, offset 0
             road = self._road(self.p_rows[j])
             if road.startswith(":"):
                 off[j], pending = np.nan, True  # no packet this step; again on the next edge
@@ -581,17 +755,7 @@ class VirtualCouplingListener(StepListener):
         self._any_release = bool(np.isfinite(release_at).any())
         self._any_diverge = bool(np.isfinite(diverge_at).any())
         self._offset_any = bool(np.any(off != 0.0))
-        self._cross = (
-            np.array(
-                [
-                    self.route_info[f] is not self.route_info.get(self.predecessor_of[f])
-                    for f in self.followers
-                ],
-                dtype=bool,
-            )
-            & np.isfinite(off)
-            & (self.p_rows >= 0)
-        )
+        self._cross = ~self._same_route & np.isfinite(off) & (self.p_rows >= 0)
         self._any_cross = bool(self._cross.any())
         self._offsets_dirty = pending
         taken = []
@@ -800,6 +964,7 @@ class VirtualCouplingListener(StepListener):
                 except api.TraCIException as err:
                     _log.warning("released %s: stop %s not restored: %s", f, sid, err)
         edge = self._road(i)
+        self._drop_follower(f)
         pred = self.predecessor_of.pop(f, None)
         self.coupling_events.append((self.time_s, "decoupling", f, pred, edge, pos, reason))
         self.handed_over.discard(f)
@@ -890,6 +1055,13 @@ class VirtualCouplingListener(StepListener):
             return self.train_of[vid]
         return self.scenario.train_for(self.scenario.vehicles[vid].vtype)
 
+    def _drop_follower(self, f: str) -> None:
+        """``f`` is no follower any more (released, or it left): its row goes."""
+        self._dropped.add(f)
+        pred = self.predecessor_of.get(f)
+        if self.follower_of.get(pred) == f:
+            del self.follower_of[pred]
+
     def _dwelling(self, f: str) -> tuple[int, float] | None:
         """(index into its stops, dwell left [s]) of a follower dwelling under the
         controller's stop plan now, else None."""
@@ -934,27 +1106,58 @@ class VirtualCouplingListener(StepListener):
         if not arrived and not departed:
             return
         t0 = time.perf_counter()
+        keep = None
         if arrived:
-            preds = set(self.predecessor_of.values())
-            for vid in arrived & preds:
+            rows = sorted(r for r in (self.row_of.get(v) for v in arrived) if r is not None)
+            follower_index = None
+            for vid in arrived:
+                f = self.follower_of.get(vid)
                 row = self.row_of.get(vid)
+                if f is None or self.predecessor_of.get(f) != vid:
+                    continue
                 if row is not None and row < len(self.position):
                     state = (self.position[row], self.speed[row], self.time_s - self.dt_s)
                     self.gone[vid] = tuple(float(x) for x in state)
+                self._dirty.add(f)
                 # A follower runs out behind a predecessor that left where its own route ends;
                 # one whose route goes on (another lap, another exit) is released: SUMO drives
                 # it from here.
-                for j, f in enumerate(self.followers):
-                    if self.predecessor_of.get(f) != vid or f in arrived or row is None:
-                        continue
-                    left_at = self.position[row] + self.p_offset[j]  # in the follower's frame
-                    if self.route_info[f]["end"] - left_at > LEFT_ELSEWHERE_M:
-                        self._to_release.add(f)
-            self.ids = [v for v in self.ids if v not in arrived]
+                if f in arrived or row is None or f not in self._follower_set:
+                    continue
+                if follower_index is None:
+                    follower_index = {x: j for j, x in enumerate(self.followers)}
+                j = follower_index[f]
+                left_at = self.position[row] + self.p_offset[j]  # in the follower's frame
+                if self.route_info[f]["end"] - left_at > LEFT_ELSEWHERE_M:
+                    self._to_release.add(f)
+            keep = np.ones(len(self.ids), dtype=bool)
+            keep[rows] = False
+            for r in reversed(rows):
+                del self.ids[r]
+                del self._route_ids[r]
+            self._seq, self.base = self._seq[keep], self.base[keep]
+            self._route_index = self._route_index[keep]
+            for f in arrived & self.handed_over:
+                self._drop_follower(f)
             self.handed_over -= arrived
             self._leader_watch -= arrived
+        n_before = len(self.ids)
         for vid in departed:
             self._on_departed(vid)
+        new = self.ids[n_before:]
+        if new:
+            self._seq = np.concatenate(
+                [self._seq, np.fromiter((self._seq_of[v] for v in new), np.int64, len(new))]
+            )
+            self.base = np.concatenate(
+                [self.base, np.fromiter((self.base_m[v] for v in new), float, len(new))]
+            )
+            self._route_ids += [self.route_id_of[v] for v in new]
+            self._route_index = np.concatenate(
+                [self._route_index, [float(self.route_index_of[v]) for v in new]]
+            )
+        self.rows_version += 1
+        self.rows_change = (keep, len(new))
         self._rebuild_arrays()
         self.membership_events += 1
         self.membership_wall_s += time.perf_counter() - t0
@@ -983,27 +1186,17 @@ class VirtualCouplingListener(StepListener):
             else {}
         )
         # Route changes: a new route id, or a drop of the route index (a rerouter may assign a
-        # named route again). Compared in bulk against the last step; per vehicle only when
-        # something changed or the rows did.
-        if self._route_rows == self.membership_version:
-            drop = index < self._route_index
-            changed = []
-            if route_ids != self._route_ids or drop.any():
-                changed = [
-                    v
-                    for v, rid, d in zip(self.ids, route_ids, drop.tolist(), strict=True)
-                    if d or rid != self.route_id_of[v]
-                ]
-        else:  # vehicles came or went: by vehicle, against what each had
+        # named route again). Compared in bulk against the last step (rows of vehicles that
+        # came since hold their values at departure); per vehicle only when something changed.
+        drop = index < self._route_index
+        changed = []
+        if route_ids != self._route_ids or drop.any():
             changed = [
                 v
-                for v, rid, ix in zip(self.ids, route_ids, index.tolist(), strict=True)
-                if rid != self.route_id_of[v] or ix < self.route_index_of.get(v, 0)
+                for v, rid, d in zip(self.ids, route_ids, drop.tolist(), strict=True)
+                if d or rid != self.route_id_of[v]
             ]
-        if self._route_rows != self.membership_version:
-            self.route_index_of.update(zip(self.ids, index.tolist(), strict=True))
         self._route_ids, self._route_index = route_ids, index
-        self._route_rows = self.membership_version
         if changed:
             # SUMO drops a vehicle's speed command when its route is replaced (a rerouter, a
             # setRoute): send it again before the next move.
@@ -1048,6 +1241,10 @@ class VirtualCouplingListener(StepListener):
             delta = float(self.position[i] - (new["index_start"][index] + self._lane_pos(i)))
             self.route_info[v] = shifted(new, delta)
             self.route_id_of[v] = self._route_ids[i]
+            self.rerouted.append(v)
+            for f in (v, self.follower_of.get(v)):
+                if f is not None:
+                    self._dirty.add(f)
             if v in self.stop_ids:  # its remaining stops, on the new route
                 points = self._stop_points(v)
                 ahead = [
@@ -1062,6 +1259,7 @@ class VirtualCouplingListener(StepListener):
                 self._stop_state.pop(v, None)
             done = True
         if done:
+            self.route_version += 1
             self._rebuild_arrays()
 
     def _take_sumo_stops(self, v: str, ahead: list, points: dict, position_m: float) -> list:

@@ -165,6 +165,14 @@ def _extreme(values: np.ndarray, largest: bool):
     return (np.nanmax(values) if largest else np.nanmin(values)), True
 
 
+def _widen(a: np.ndarray, width: int, fill=np.inf) -> np.ndarray:
+    """Pad a 2-D array of rows with ``fill`` to ``width`` columns."""
+    if a.shape[1] >= width:
+        return a
+    extra = np.full((a.shape[0], width - a.shape[1]), fill, dtype=a.dtype)
+    return np.concatenate([a, extra], axis=1)
+
+
 def _valid(values: np.ndarray) -> np.ndarray:
     """SUMO's invalid value (a vehicle in transit) as NaN: it never reaches an output."""
     return np.where(values == INVALID, np.nan, values)
@@ -200,7 +208,7 @@ class RunRecorder:
         self._version = -1
         self._state: dict[str, list] = {}  # vid -> [next station index, dwelling since]
         self._prev_pos = np.zeros(0)
-        self._physics_version = -1
+        self._physics = None  # the vehicles' physics, for the force column of a sample
         self._flags = np.zeros(0, dtype=np.int8)
 
     def _sync(self) -> None:
@@ -220,6 +228,9 @@ class RunRecorder:
         )
         self._ids = list(vc.ids)
         self._version = vc.membership_version
+        self._rows_version, self._route_version = vc.rows_version, vc.route_version
+        self._rerouted_seen = len(vc.rerouted)
+        self._physics = None
 
     def _gather(self) -> None:
         """Platform of each vehicle's next station (recomputed only when one moves on)."""
@@ -239,12 +250,87 @@ class RunRecorder:
                 float(self._moving_since[i]),
             ]
 
+    def _follow_rows(self) -> None:
+        """Follow the listener's rows: vehicles gone and come since the last step (rows kept,
+        new rows appended) and vehicles whose route changed (their station rows recomputed);
+        a full :meth:`_sync` only when a change was missed."""
+        vc = self.vc
+        if vc.rows_version != self._rows_version:
+            if vc.rows_version != self._rows_version + 1 or self._version < 0:
+                self._store_state()
+                self._sync()
+                return
+            keep, n_new = vc.rows_change
+            if keep is not None:
+                self._take(keep)
+            if n_new:
+                self._append(vc.ids[len(vc.ids) - n_new :])
+            self._ids = list(vc.ids)
+            self._rows_version = vc.rows_version
+        if vc.route_version != self._route_version:
+            fresh = vc.rerouted[self._rerouted_seen :]
+            self._rerouted_seen = len(vc.rerouted)
+            self._route_version = vc.route_version
+            rows = sorted({vc.row_of[v] for v in fresh if v in vc.row_of})
+            if rows:
+                self._replace(rows)
+        self._version = vc.membership_version
+
+    def _take(self, keep: np.ndarray) -> None:
+        for name in ("_sid", "_start", "_end"):
+            setattr(self, name, getattr(self, name)[keep])
+        for name in ("_next", "_dwell_since", "_stop_pos", "_moving_since", "_prev_pos"):
+            setattr(self, name, getattr(self, name)[keep])
+        if self._physics is not None:
+            self._physics = self._physics.take(np.flatnonzero(keep))
+        self._gather()
+
+    def _append(self, new: list[str]) -> None:
+        vc = self.vc
+        sid, start, end = station_arrays([vc.route_info[v] for v in new])
+        width = max(self._start.shape[1], start.shape[1])
+        self._sid = np.concatenate([_widen(self._sid, width, ""), _widen(sid, width, "")])
+        self._start = np.concatenate([_widen(self._start, width), _widen(start, width)])
+        self._end = np.concatenate([_widen(self._end, width), _widen(end, width)])
+        n = len(new)
+        self._next = np.concatenate([self._next, np.zeros(n, dtype=int)])
+        for name in ("_dwell_since", "_stop_pos", "_moving_since"):
+            setattr(self, name, np.concatenate([getattr(self, name), np.full(n, np.nan)]))
+        rows = np.arange(len(vc.ids) - n, len(vc.ids))
+        self._prev_pos = (
+            np.concatenate([self._prev_pos, vc.position[rows]])
+            if len(vc.position) == len(vc.ids)
+            else np.concatenate([self._prev_pos, np.full(n, np.nan)])
+        )
+        if self._physics is not None:
+            more = train.TrainArrays.stack([vc.train_of[v] for v in new])
+            self._physics = train.TrainArrays(
+                *(np.concatenate([a, b]) for a, b in zip(self._physics, more, strict=True))
+            )
+        self._gather()
+
+    def _replace(self, rows: list[int]) -> None:
+        """Station rows of rerouted vehicles, from their new routes (their next-station index
+        is kept, as a full resync keeps it)."""
+        vc = self.vc
+        sid, start, end = station_arrays([vc.route_info[vc.ids[r]] for r in rows])
+        width = max(self._start.shape[1], start.shape[1])
+        self._sid, self._start, self._end = (
+            _widen(self._sid, width, ""),
+            _widen(self._start, width),
+            _widen(self._end, width),
+        )
+        self._sid[rows] = _widen(sid, width, "")
+        self._start[rows] = _widen(start, width)
+        self._end[rows] = _widen(end, width)
+        self._gather()
+
     def update(self) -> None:
         vc = self.vc
-        if self._version != vc.membership_version:
-            if self._version >= 0:
-                self._store_state()
+        if self._version < 0:
             self._sync()
+        elif self._version != vc.membership_version:
+            self._follow_rows()
         t = vc.time_s
         if vc.control and vc.followers:
             low, found = _extreme(vc.rbd_margins(), False)
@@ -376,9 +462,8 @@ class RunRecorder:
         vc = self.vc
         n = len(self._ids)
         nan = np.full(n, np.nan)
-        if self._physics_version != vc.membership_version:
+        if self._physics is None:
             self._physics = train.TrainArrays.stack([vc.train_of[v] for v in self._ids])
-            self._physics_version = vc.membership_version
         accel = vc.accel  # read for every vehicle only here, at a sample
         force = self._physics.mass_kg * accel + train.resistance(vc.speed, self._physics)
         sample = {
