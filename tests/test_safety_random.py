@@ -110,6 +110,7 @@ def test_the_check_fails_on_a_nan_follower(monkeypatch):
         duration_s=20.0,
         n_convoys=2,
         record=False,
+        compiled=False,  # the numpy step: the one patched here
     )
     with pytest.raises(AssertionError, match="non-finite"):
         assert_safe(r)

@@ -61,7 +61,7 @@ SUMO = [
     "tests/test_sumo_equivalence.py",
     "tests/test_sumo_run.py",
 ]
-CONTROL = UNIT + STANDALONE + ["tests/test_sumo_equivalence.py"]
+CONTROL = UNIT + STANDALONE + ["tests/test_sumo_equivalence.py", "tests/test_kernel.py"]
 CHANNEL = UNIT + STANDALONE
 PLUGIN = ["tests/test_mutation_kills_units.py", *SUMO]
 METRICS = [
@@ -92,6 +92,8 @@ TESTS_FOR_FILE = {
     + ["tests/test_sumo_faults.py", "tests/test_sumo_geometry.py"],
     "vc_traci/sumo/routes.py": PLUGIN + ["tests/test_sumo_geometry.py"],
     "vc_traci/sumo/recorder.py": METRICS + ["tests/test_sumo_faults.py"],
+    "vc_traci/control/kernel.py": CONTROL + ["tests/test_mutation_kills_sumo.py"],
+    "vc_traci/sumo/recorder_kernel.py": METRICS + ["tests/test_sumo_faults.py"],
     "analysis/metrics.py": METRICS,
 }
 
@@ -126,6 +128,7 @@ CH, CT = "vc_traci/control/channel.py", "vc_traci/control/controller.py"
 PL, RO, RC = "vc_traci/sumo/plugin.py", "vc_traci/sumo/routes.py", "vc_traci/sumo/recorder.py"
 ME = "analysis/metrics.py"
 FS = "vc_traci/control/follower_step.py"
+KE, RK = "vc_traci/control/kernel.py", "vc_traci/sumo/recorder_kernel.py"
 
 # fmt: off
 MUTANTS = [
@@ -393,9 +396,24 @@ MUTANTS = [
     Mutant("plugin-no-vtype-limit", PL, "limit = np.minimum(track, self.follower_max_speed)",
            "limit = track", "the plugin drops the vType's maxSpeed"),
     Mutant("plugin-curve-from-here", PL,
-           "SPEED_CURVE_FRACTION * self.follower_params.service_brake, f_v * self.dt_s",
-           "SPEED_CURVE_FRACTION * self.follower_params.service_brake, 0.0",
-           "braking curves evaluated from before the step"),
+           "track = self.speed_profile.allowed_speed(f_pos, b, f_v * self.dt_s)",
+           "track = self.speed_profile.allowed_speed(f_pos, b, 0.0)",
+           "braking curves evaluated from before the step (numpy path)"),
+    Mutant("kernel-curve-from-here", KE,
+           "s = position_m[j] + speed_mps[j] * dt_s", "s = position_m[j]",
+           "braking curves evaluated from before the step (compiled path)"),
+    Mutant("kernel-jerk-off", KE, "if any_jerk and max_jerk > ride[2]:", "if False:",
+           "jerk not recorded (compiled path)"),
+    Mutant("kernel-stale-ignored", KE, "if stale:  # (12)", "if False:  # (12)",
+           "delay-aware switch (12) never applies (compiled path)"),
+    Mutant("kernel-no-emergency-fallback", KE, "if infeasible == 1:", "if False:",
+           "infeasible_braking = emergency brakes fully (compiled path)"),
+    Mutant("kernel-plausible-speed", KE, "v >= 0.0 and v <= max_v", "v <= max_v",
+           "a negative speed packet is delivered (compiled channel)"),
+    Mutant("rk-no-creep", RK, "if moving and abs(pos - stop_position_m[i]) > creep_m:",
+           "if moving:", "a creep splits a dwell (compiled recorder)"),
+    Mutant("rk-pass-time", RK, "pass_s[i] = t_s - dt_s * (1.0 - frac)", "pass_s[i] = t_s",
+           "passes not interpolated in time (compiled recorder)"),
     Mutant("plugin-virtual-no-d0", PL, "+ self.scenario.controller.d0_m\n", "\n",
            "virtual predecessor d0 short of the route end: followers never leave"),
     Mutant("fs-infeasible-not-counted", FS,
@@ -406,7 +424,7 @@ MUTANTS = [
     Mutant("fs-eb-steps-loose", FS, "accel_mps2 < -service_brake - SB_TOLERANCE_MPS2",
            "accel_mps2 < -service_brake - 0.5", "braking beyond SB not counted"),
     Mutant("fs-jerk-off", FS,
-           "self.max_jerk_mps3 = max(self.max_jerk_mps3, float(np.nanmax(jerk)))",
+           "self.state[2] = max(self.max_jerk_mps3, float(np.nanmax(jerk)))",
            "pass", "jerk not recorded"),
     Mutant("plugin-ghost-stops", PL,
            "pos[left] = np.maximum(p0 + v0 * (self.time_s - t0), self.virtual_front[left])",
@@ -421,7 +439,7 @@ MUTANTS = [
            "self.base_m[vid] = api.vehicle.getLanePosition(vid)",
            "route coordinate wrong for a later departure edge"),
     Mutant("plugin-invalid-kept", PL,
-           "speed[invalid] = distance[invalid] = accel[invalid] = np.nan", "pass",
+           "speed[invalid] = distance[invalid] = np.nan", "pass",
            "SUMO's invalid value reaches the math", equivalent=None),
     Mutant("plugin-teleports-allowed", PL, "        if value > 0:\n", "        if False:\n",
            "the listener runs in a SUMO that teleports followers"),
@@ -440,14 +458,15 @@ MUTANTS = [
            "if not limits or limits[0][1] != limit:", "a return to the first limit dropped"),
     # --- recorder ---
     Mutant("rec-margin-best-follower", RC,
-           "low = float(np.nanmin(margins))",
-           "low = float(np.nanmax(margins))",
+           "low, found = _extreme(vc.rbd_margins(), False)",
+           "low, found = _extreme(vc.rbd_margins(), True)",
            "min RBD margin over the best follower instead of the worst"),
     Mutant("rec-overspeed-disabled", RC,
-           "self.max_overspeed = max(self.max_overspeed, float(np.nanmax(overspeed)))",
+           "self.max_overspeed = max(self.max_overspeed, float(high))",
            "pass", "overspeed check disabled"),
     Mutant("rec-overspeed-best", RC,
-           "float(np.nanmax(overspeed))", "float(np.nanmin(overspeed))",
+           "high, found = _extreme(vc.overspeed_mps(), True)",
+           "high, found = _extreme(vc.overspeed_mps(), False)",
            "max overspeed over the best follower"),
     Mutant("rec-overlaps-off", RC, "self.overlaps += len(now - self._overlapping)",
            "self.overlaps += 0", "true-gap overlaps not counted"),

@@ -100,6 +100,7 @@ def simulate_convoys(
     record: bool = True,
     start_time_s: float = 0.0,
     speed_limit_mps: float | None = None,
+    compiled: bool | None = None,
 ) -> SimulationResult:
     """Simulate ``n_convoys`` convoys of ``formation`` (index 0 the leader), starting at rest
     with every gap equal to d0. Link j (for delays) is the j-th follower overall: convoy c,
@@ -107,6 +108,7 @@ def simulate_convoys(
     ``start_time_s`` + k dt (delay episodes are in that clock; the leader profile starts at
     ``start_time_s``). ``speed_limit_mps`` caps the followers' speed as a constant line
     limit does in SUMO (:meth:`vc_traci.control.controller.FollowerController.step`).
+    ``compiled=False`` runs the numpy reference of the step (:class:`FollowerStep`).
     """
     if len(formation) < 2:
         raise ConfigError("trains", "a convoy needs at least 2 trains (a leader and a follower)")
@@ -128,7 +130,7 @@ def simulate_convoys(
     ctrl = FollowerController(
         controller, fol, trains.length_m[preds], trains.emergency_brake[preds]
     )
-    follower_step = FollowerStep(ctrl, T2TChannel(len(followers), dt_s, delays))
+    follower_step = FollowerStep(ctrl, T2TChannel(len(followers), dt_s, delays), compiled=compiled)
 
     # Rest, gaps d0: the last train's front at 0.
     p = np.zeros(n)

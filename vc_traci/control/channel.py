@@ -282,8 +282,13 @@ class T2TChannel:
         """:meth:`send` then :meth:`receive`; with the compiled kernel, the common step (no
         delay can apply now and every packet is plausible: each follower takes this step's
         packet, whatever is still queued, as ``send`` + ``receive`` do) in one call."""
+        position_m = np.asarray(position_m, dtype=float)
+        speed_mps = np.asarray(speed_mps, dtype=float)
+        accel_mps2 = np.asarray(accel_mps2, dtype=float)
         if (
             kernel.AVAILABLE
+            and position_m.ndim == speed_mps.ndim == accel_mps2.ndim == 1
+            and len(position_m) == len(speed_mps) == len(accel_mps2) == self.n_links
             and not self.delays.may_delay(t_s)
             and kernel.fresh_packets(
                 self._current,

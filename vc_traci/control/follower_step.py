@@ -113,7 +113,7 @@ class FollowerStep:
     ) -> StepResult:
         """Send the predecessors' packets, receive, control and integrate one step."""
         dt = self.dt_s
-        if self.compiled:
+        if self.compiled and np.ndim(speed_mps) == 1 and np.ndim(position_m) == 1:
             return self._step_compiled(
                 t_s,
                 position_m,
@@ -165,8 +165,8 @@ class FollowerStep:
         empty = _EMPTY if n else np.zeros(0)
         position_m = np.asarray(position_m, dtype=float)
         speed_mps = np.asarray(speed_mps, dtype=float)
-        limit = empty if speed_limit_mps is None else np.asarray(speed_limit_mps, dtype=float)
-        cap = empty if accel_cap_mps2 is None else np.asarray(accel_cap_mps2, dtype=float)
+        limit = empty if speed_limit_mps is None else _per_follower(speed_limit_mps, n)
+        cap = empty if accel_cap_mps2 is None else _per_follower(accel_cap_mps2, n)
         self.infeasible_steps += kernel.control_step(
             position_m,
             speed_mps,
@@ -208,3 +208,9 @@ class FollowerStep:
 
 
 _EMPTY = np.zeros(1)  # placeholder for an absent per-follower input (never read)
+
+
+def _per_follower(values, n: int) -> np.ndarray:
+    """``values`` as a float array of one entry per follower (a scalar applies to all)."""
+    values = np.asarray(values, dtype=float)
+    return np.full(n, float(values)) if values.ndim == 0 else values
