@@ -130,6 +130,7 @@ class FollowerController:
     def set_followers(
         self, followers: train.TrainArrays, pred_length_m, pred_emergency_brake
     ) -> None:
+        self.version = getattr(self, "version", 0) + 1  # the batch changed
         self.followers = followers
         self.pred_length_m = np.asarray(pred_length_m, dtype=float)
         self.pred_emergency_brake = np.asarray(pred_emergency_brake, dtype=float)

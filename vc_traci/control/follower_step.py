@@ -91,6 +91,7 @@ class FollowerStep:
         self.ride = RideRecord()
         self.ride.resize(np.arange(0), channel.n_links)
         self.infeasible_steps = 0
+        self._static = None
         supported = kernel.supports(controller.params)
         self.compiled = supported if compiled is None else bool(compiled) and supported
 
@@ -157,19 +158,16 @@ class FollowerStep:
         accel_cap_mps2,
     ) -> StepResult:
         """:meth:`step` through :func:`vc_traci.control.kernel.control_step`."""
+        # (The controller's arrays and parameters are the same from step to step: packed once.)
         rx = self.channel.send_receive(t_s, pred_position_m, pred_speed_mps, pred_accel_mps2)
-        ctrl = self.controller
-        p, f = ctrl.params, ctrl.followers
-        n = len(f)
+        n = len(rx.position_m)
         out = np.empty((9, n))
         empty = _EMPTY if n else np.zeros(0)
-        position_m = np.asarray(position_m, dtype=float)
-        speed_mps = np.asarray(speed_mps, dtype=float)
         limit = empty if speed_limit_mps is None else _per_follower(speed_limit_mps, n)
         cap = empty if accel_cap_mps2 is None else _per_follower(accel_cap_mps2, n)
         self.infeasible_steps += kernel.control_step(
-            position_m,
-            speed_mps,
+            np.asarray(position_m, dtype=float),
+            np.asarray(speed_mps, dtype=float),
             rx.position_m,
             rx.speed_mps,
             rx.accel_mps2,
@@ -179,25 +177,7 @@ class FollowerStep:
             speed_limit_mps is not None,
             cap,
             accel_cap_mps2 is not None,
-            f.mass_kg,
-            f.davis_c0,
-            f.davis_c1,
-            f.davis_c2,
-            f.service_brake,
-            f.emergency_brake,
-            f.max_brake,
-            ctrl.force_min_n,
-            ctrl.force_max_n,
-            ctrl.pred_length_m,
-            ctrl.pred_emergency_brake,
-            float(p.d0_m),
-            float(p.eps_c_s),
-            kernel.KIND_CODES[p.class_k.kind],
-            float(p.class_k.gain),
-            kernel.FORMULATION_CODES[p.formulation],
-            kernel.INFEASIBLE_CODES[p.infeasible_braking],
-            float(p.tau_max_s),
-            float(self.dt_s),
+            *self._static_args(),
             self.ride._prev_accel,
             out,
             self.ride.state,
@@ -205,6 +185,36 @@ class FollowerStep:
         force, force_ref, feasible, ub_rbd, ub_stand, r, deviation, accel, v_next = out
         result = ControlOutput(force, force_ref, feasible != 0.0, ub_rbd, ub_stand, r, deviation)
         return StepResult(rx, result, accel, v_next)
+
+    def _static_args(self) -> tuple:
+        """The kernel's follower parameters and controller settings, packed once per batch."""
+        ctrl = self.controller
+        key = ctrl.version
+        if self._static is None or self._static[0] != key:
+            p, f = ctrl.params, ctrl.followers
+            args = (
+                f.mass_kg,
+                f.davis_c0,
+                f.davis_c1,
+                f.davis_c2,
+                f.service_brake,
+                f.emergency_brake,
+                f.max_brake,
+                ctrl.force_min_n,
+                ctrl.force_max_n,
+                ctrl.pred_length_m,
+                ctrl.pred_emergency_brake,
+                float(p.d0_m),
+                float(p.eps_c_s),
+                kernel.KIND_CODES[p.class_k.kind],
+                float(p.class_k.gain),
+                kernel.FORMULATION_CODES[p.formulation],
+                kernel.INFEASIBLE_CODES[p.infeasible_braking],
+                float(p.tau_max_s),
+                float(self.dt_s),
+            )
+            self._static = (key, args)
+        return self._static[1]
 
 
 _EMPTY = np.zeros(1)  # placeholder for an absent per-follower input (never read)

@@ -74,8 +74,7 @@ OPENING_ZONE_M = 1500.0  # before a release the follower opens the gap to SUMO's
 SUMO_RAIL_FOLLOW_MARGIN_M = 50.0  # MSCFModel_Rail::followSpeed: margin behind a train >= 30 km/h
 SPEED_MODE_SUMO = 31  # SUMO's default: safe speed, limits, right of way, signals
 # Rail signal states that let a train pass (SUMO: G/g green, O/o off).
-_PROCEEDS = np.zeros(256, dtype=bool)
-_PROCEEDS[np.frombuffer(b"GgOo", dtype=np.uint8)] = True
+PROCEED_STATES = "GgOo"
 # SUMO options that would let SUMO teleport a waiting train (a positive value enables them).
 TELEPORT_OPTIONS = (
     "time-to-teleport",
@@ -345,6 +344,7 @@ class VirtualCouplingListener(StepListener):
         self.time_s = 0.0
         self.position = self.speed = np.zeros(0)
         self._invalid = np.zeros(0, dtype=bool)
+        self._any_invalid = False
         # Vehicles whose SUMO leader is read each step: every train ever handed over (a
         # subscription, once made, keeps reporting; the getters mirror that exactly).
         self._leader_watch: set[str] = set()
@@ -528,6 +528,7 @@ class VirtualCouplingListener(StepListener):
         self.f_rows = self._rows_of_seq(cols["f_seq"])
         self.p_rows = self._rows_of_seq(cols["p_seq"])
         self._all_real = bool(np.all(self.p_rows >= 0)) and len(self.ids) > 0
+        self._pred_list = [self.ids[r] for r in self.p_rows.tolist()] if self._all_real else []
         if self._delay_model is None:
             link_of = {f: j for j, f in enumerate(self.followers) if f in self._delay_followers}
             self.channel.set_delays(
@@ -563,6 +564,7 @@ class VirtualCouplingListener(StepListener):
         self.diverge_at = self.release_at.copy()  # follower coordinate where the paths part
         self._any_cross = self._any_release = self._any_diverge = False
         self._track_limit = None
+        self._sig_work = None  # candidate / passed masks of the compiled authority, reused
         # Heterogeneous convoys: every follower and predecessor has its own vType's physics.
         self.follower_params = train.TrainArrays(*(cols[k] for k in train.TrainArrays._fields))
         # Only signals within the braking reach at maximum speed can bind a step [m].
@@ -601,10 +603,9 @@ class VirtualCouplingListener(StepListener):
         red = np.zeros(len(self._sig_pairs) + 1, dtype=bool)
         wanted = wanted.tolist()
         pairs = [self._sig_pairs[u] for u in wanted]
-        tls = sorted({t for t, _ in pairs})
-        state = dict(zip(tls, self.io.signal_states(tls), strict=True))
-        codes = np.frombuffer("".join(state[t][k] for t, k in pairs).encode(), dtype=np.uint8)
-        red[wanted] = ~_PROCEEDS[codes]
+        states = self.io.signal_states([t for t, _ in pairs])
+        for u, (_, k), state in zip(wanted, pairs, states, strict=True):
+            red[u] = state[k] not in PROCEED_STATES
         return red
 
     def movement_authority(self, f_pos, f_v, p_pos) -> np.ndarray:
@@ -665,7 +666,9 @@ class VirtualCouplingListener(StepListener):
         if not self._sig_pairs:
             return authority
         shape = self.sig_coord.shape
-        cand, passed = np.empty(shape, dtype=bool), np.empty(shape, dtype=bool)
+        if self._sig_work is None or self._sig_work[0].shape != shape:
+            self._sig_work = (np.empty(shape, dtype=bool), np.empty(shape, dtype=bool))
+        cand, passed = self._sig_work
         need = np.zeros(len(self._sig_pairs) + 1, dtype=bool)
         count = kernel.signal_candidates(
             self.sig_coord,
@@ -979,10 +982,10 @@ class VirtualCouplingListener(StepListener):
         leads = [of.get(f) or none for f in self.followers]
         n = len(leads)
         gap = np.fromiter((lead[1] for lead in leads), float, n) + self._f_min_gap
-        pred = self.predecessor_of
-        fol = self.followers
-        coupled = np.fromiter((x[0] == pred[f] for x, f in zip(leads, fol, strict=True)), bool, n)
-        other = np.fromiter((x[0] != "" for x in leads), bool, n) & ~coupled
+        ids = np.empty(n, dtype=object)
+        ids[:] = [lead[0] for lead in leads]
+        coupled = ids == self._pred_ids
+        other = (ids != "") & ~coupled
         return other, coupled, gap
 
     def _convoy_head(self, p_pos: np.ndarray) -> np.ndarray:
@@ -1169,10 +1172,12 @@ class VirtualCouplingListener(StepListener):
         speed, distance, route_ids, index = self.io.read(self.ids)
         # A vehicle in transit (teleporting) reports SUMO's invalid value for all of these:
         # it becomes NaN here, so it never reaches the math or an output as a number.
-        invalid = (speed == INVALID) | (distance == INVALID)
-        if invalid.any():
+        # (Valid speeds and odometers are >= 0: one reduction each finds SUMO's invalid value.)
+        self._any_invalid = len(speed) > 0 and min(speed.min(), distance.min()) <= INVALID
+        if self._any_invalid:
+            invalid = (speed == INVALID) | (distance == INVALID)
             speed[invalid] = distance[invalid] = np.nan
-        self._invalid = invalid
+            self._invalid = invalid
         self.speed, self.position = speed, self.base + distance
         self._leader_of = (
             dict(
@@ -1213,9 +1218,10 @@ class VirtualCouplingListener(StepListener):
     def accel_of(self, rows: np.ndarray) -> np.ndarray:
         """SUMO's acceleration of the vehicles of ``rows`` [m/s^2] (NaN in transit)."""
         rows = np.asarray(rows, dtype=int)
-        accel = self.io.accel([self.ids[r] for r in rows.tolist()], rows)
-        bad = (accel == INVALID) | self._invalid[rows]
-        if bad.any():
+        ids = self._pred_list if rows is self.p_rows else [self.ids[r] for r in rows.tolist()]
+        accel = self.io.accel(ids, rows)
+        if self._any_invalid:  # (SUMO reports its invalid value only for a vehicle in transit)
+            bad = (accel == INVALID) | self._invalid[rows]
             accel[bad] = np.nan
         return accel
 
@@ -1316,9 +1322,10 @@ class VirtualCouplingListener(StepListener):
         if not (self.control and self.followers):
             self.last_output = None
             return True
-        for f in sorted(self._to_release & self.handed_over):
-            self._release(f, "predecessor left the network elsewhere")
-        self._to_release.clear()
+        if self._to_release:
+            for f in sorted(self._to_release & self.handed_over):
+                self._release(f, "predecessor left the network elsewhere")
+            self._to_release.clear()
         # Paths before control: a release rebuilds the arrays, so look again (each pass
         # releases at least one follower or ends).
         for _ in range(len(self.followers) + 1):
