@@ -40,7 +40,20 @@ IGNORE = shutil.ignore_patterns(
     ".git", ".venv", ".ci-venv", "runs", "__pycache__", ".pytest_cache", ".ruff_cache",
     ".hypothesis", "*.egg-info", "build",
 )  # fmt: skip
-PYTEST_ARGS = ["-x", "-q", "-p", "no:cacheprovider", "--hypothesis-seed=0"]
+# The snippet check fails in every mutated copy by construction (the mutant's snippet is gone):
+# it must not count as a kill.
+SNIPPET_TEST = (
+    "tests/test_mutation_kills_units.py::test_every_mutant_of_the_mutation_check_still_applies"
+)
+PYTEST_ARGS = [
+    "-x",
+    "-q",
+    "-p",
+    "no:cacheprovider",
+    "--hypothesis-seed=0",
+    "--deselect",
+    SNIPPET_TEST,
+]
 DEFAULT_TIMEOUT_S = 120.0
 
 # --- test subsets -----------------------------------------------------------------------------
@@ -89,7 +102,7 @@ TESTS_FOR_FILE = {
     "vc_traci/control/stopping.py": STOPPING,
     "vc_traci/control/channel.py": CHANNEL + ["tests/test_numerics.py"],
     "vc_traci/sumo/plugin.py": PLUGIN
-    + ["tests/test_sumo_faults.py", "tests/test_sumo_geometry.py"],
+    + ["tests/test_sumo_faults.py", "tests/test_sumo_geometry.py", "tests/test_sumo_fast_path.py"],
     "vc_traci/sumo/routes.py": PLUGIN + ["tests/test_sumo_geometry.py"],
     "vc_traci/sumo/recorder.py": METRICS + ["tests/test_sumo_faults.py"],
     "vc_traci/control/kernel.py": CONTROL + ["tests/test_mutation_kills_sumo.py"],

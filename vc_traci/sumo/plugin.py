@@ -1373,7 +1373,7 @@ class VirtualCouplingListener(StepListener):
                 self._resend.clear()
             changed = np.flatnonzero(changed)
         if len(changed):
-            set_speed, fol = self.api.vehicle.setSpeed, self.followers
+            set_speed, fol = self.io.set_speed, self.followers
             for j, speed in zip(changed.tolist(), v_new[changed].tolist(), strict=True):
                 if speed == speed:
                     set_speed(fol[j], speed)

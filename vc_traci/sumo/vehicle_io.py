@@ -32,15 +32,26 @@ class GetterReader:
     subscribes = False
 
     def __init__(self, api):
-        v = api.vehicle
-        self._speed, self._distance = v.getSpeed, v.getDistance
-        self._accel, self._route_id, self._route_index = (
-            v.getAcceleration,
-            v.getRouteID,
-            v.getRouteIndex,
+        # libsumo's Python wrappers (``vehicle.getSpeed`` ...) only forward to the compiled
+        # functions of ``libsumo._libsumo``; calling those directly saves a Python call per
+        # value (~0.1 us, at 4-6 values per vehicle-step). The raw getLeader returns ("", -1)
+        # instead of None without a leader; the listener treats both as "no leader".
+        raw = getattr(api, "_libsumo", None)
+
+        def get(domain: str, name: str):
+            fn = getattr(raw, f"{domain}_{name}", None) if raw is not None else None
+            return fn if fn is not None else getattr(getattr(api, domain), name)
+
+        self._speed, self._distance = get("vehicle", "getSpeed"), get("vehicle", "getDistance")
+        self._accel = get("vehicle", "getAcceleration")
+        self._route_id, self._route_index = (
+            get("vehicle", "getRouteID"),
+            get("vehicle", "getRouteIndex"),
         )
-        self._road, self._lane_pos, self._leader = v.getRoadID, v.getLanePosition, v.getLeader
-        self._tls_state = api.trafficlight.getRedYellowGreenState
+        self._road, self._lane_pos = get("vehicle", "getRoadID"), get("vehicle", "getLanePosition")
+        self._leader = get("vehicle", "getLeader")
+        self._tls_state = get("trafficlight", "getRedYellowGreenState")
+        self.set_speed = get("vehicle", "setSpeed")
         self._ids: list[str] = []
 
     def track(self, vid: str) -> None:
@@ -106,6 +117,10 @@ class SubscriptionReader:
 
     def track(self, vid: str) -> None:
         self.api.vehicle.subscribe(vid, self.vars)
+
+    @property
+    def set_speed(self):
+        return self.api.vehicle.setSpeed
 
     def watch_leader(self, vid: str, distance_m: float) -> None:
         self.api.vehicle.subscribeLeader(vid, distance_m)
