@@ -72,6 +72,8 @@ def test_compiled_step_equals_numpy(case, delays):
         if k % 17 == 3:  # a lost packet, an invalid state, a huge value
             p_pos[rng.integers(n)] = np.nan
             p_v[rng.integers(n)] = 1e12
+            p_v[rng.integers(n)] = -0.5  # implausible: a lost packet
+            p_a[rng.integers(n)] = 60.0
             x = x.copy()
             x[rng.integers(n)] = np.nan
         limit = rng.uniform(0, 25, n) if k % 3 else np.full(n, np.inf)
@@ -136,3 +138,25 @@ def test_unsupported_controllers_run_numpy():
     for params in (ControllerParams(backend="osqp"), ControllerParams(infeasible_braking="slack")):
         ctrl = FollowerController(params, f, [100.0], [1.8])
         assert not FollowerStep(ctrl, T2TChannel(1, 0.1)).compiled
+
+
+def test_station_step_creep_and_pass_hand_values():
+    """The compiled recorder loop: a dwelling train that creeps 0.3 m has not left its stop;
+    one that moves 0.7 m from where it stood has, at the time it began to move; a front
+    crossing the pass line is interpolated in time."""
+    from vc_traci.sumo import recorder_kernel as rk
+
+    one = lambda x: np.array([x], dtype=float)  # noqa: E731
+    dwell, stop_pos, moving = one(10.0), one(100.0), one(np.nan)
+    prev, flags, times = one(100.0), np.zeros(1, dtype=np.int8), np.full((3, 1), np.nan)
+    args = (one(0.0), one(150.0), one(151.0), dwell, stop_pos, moving, 0.1, 1.0, 0.5, flags)
+
+    def step(t, pos, speed):
+        return rk.station_step(t, 0.1, one(pos), one(speed), prev, *args, *times)
+
+    assert step(20.0, 100.3, 0.2) == 0 and moving[0] == 20.0  # a creep: still dwelling
+    assert step(20.1, 100.7, 0.3) == 1 and flags[0] == rk.LEAVE
+    assert (times[0, 0], times[1, 0]) == (10.0, 20.0) and np.isnan(dwell[0])
+    prev[0] = 150.5
+    assert step(30.0, 151.5, 10.0) == 1 and flags[0] == rk.PASS | rk.BEYOND
+    assert times[2, 0] == pytest.approx(30.0 - 0.1 * 0.5)

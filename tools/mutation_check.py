@@ -106,7 +106,8 @@ TESTS_FOR_FILE = {
     "vc_traci/sumo/routes.py": PLUGIN + ["tests/test_sumo_geometry.py"],
     "vc_traci/sumo/recorder.py": METRICS + ["tests/test_sumo_faults.py"],
     "vc_traci/control/kernel.py": CONTROL + ["tests/test_mutation_kills_sumo.py"],
-    "vc_traci/sumo/recorder_kernel.py": METRICS + ["tests/test_sumo_faults.py"],
+    "vc_traci/sumo/recorder_kernel.py": METRICS
+    + ["tests/test_sumo_faults.py", "tests/test_kernel.py"],
     "analysis/metrics.py": METRICS,
 }
 
