@@ -76,6 +76,9 @@ def test_compiled_step_equals_numpy(case, delays):
             p_a[rng.integers(n)] = 60.0
             x = x.copy()
             x[rng.integers(n)] = np.nan
+        if k % 17 == 8:  # only a negative speed: the channel's fast path must refuse it
+            p_v = p_v.copy()
+            p_v[rng.integers(n)] = -0.5
         limit = rng.uniform(0, 25, n) if k % 3 else np.full(n, np.inf)
         cap = rng.uniform(-2, 2, n) if k % 5 == 1 else None
         outs = [
