@@ -1,8 +1,8 @@
 """``python -m analysis DIR``: draw the figures of a saved output folder.
 
 Works on a ``run`` folder (the same figures ``run`` draws: train graph, RBD margin, station
-throughput; for a run that was interrupted or killed, from its ``*.partial.csv`` files, read up
-to their last whole line and titled "(partial)"), a ``paper`` case folder, a ``compare``
+throughput; for a run that was interrupted or killed, from its partial tables, read up to
+their last whole part or line and titled "(partial)"), a ``paper`` case folder, a ``compare``
 folder (comparison.csv) or a ``sweep`` folder (results.csv), without re-simulating.
 """
 
@@ -14,7 +14,7 @@ from pathlib import Path
 
 
 def regenerate(folder: Path) -> list[Path]:
-    import pandas as pd
+    from vc_traci.outputs import find_table, read_table
 
     from . import capacity_plots, convoy_plots, run_plots, sweep_plots
 
@@ -24,15 +24,14 @@ def regenerate(folder: Path) -> list[Path]:
     if (folder / "results.csv").is_file():
         written += sweep_plots.plot_sweep(folder)
     for case in [folder] + [d for d in sorted(folder.iterdir()) if d.is_dir()]:
-        traj = case / "trajectory.csv"
-        if not traj.is_file():
-            if (case / "trajectory.partial.csv").is_file():
-                written += run_plots.plot_run(case)
+        traj = find_table(case, "trajectory")
+        if traj is None:
             continue
-        if (case / "stations.csv").is_file():
-            written += run_plots.plot_run(case)
-        else:
-            written += convoy_plots.plot_convoy(pd.read_csv(traj), case, f"({case.name})")
+        if traj[2] or find_table(case, "stations", partial=False) is not None:
+            written += run_plots.plot_run(case)  # a run folder, finished or partial
+        else:  # a paper case
+            traj = read_table(case, "trajectory")
+            written += convoy_plots.plot_convoy(traj, case, f"({case.name})")
     return written
 
 
@@ -63,8 +62,8 @@ def main(argv=None) -> int:
         return 0
     if not written:
         print(
-            f"error: {folder}: no vc_traci outputs found (trajectory.csv, comparison.csv, "
-            "results.csv)",
+            f"error: {folder}: no vc_traci outputs found (trajectory.parquet or .csv, "
+            "comparison.csv, results.csv)",
             file=sys.stderr,
         )
         return 2

@@ -14,10 +14,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
 
 from vc_traci import atomic  # noqa: E402
-from vc_traci.outputs import read_csv_whole_lines  # noqa: E402
+from vc_traci.outputs import find_table, read_table  # noqa: E402
 
 MAX_LEGEND = 24  # convoys named in a legend; more get one entry per colour cycle
 
@@ -30,36 +29,23 @@ def _save(fig, path: Path) -> Path:
 
 
 def trajectory_file(run_dir: Path) -> tuple[Path | None, bool]:
-    """The run's trajectory and whether it is partial: ``trajectory.csv``, else the
-    ``trajectory.partial.csv`` of an interrupted or killed run."""
-    for name, partial in (("trajectory.csv", False), ("trajectory.partial.csv", True)):
-        if (run_dir / name).is_file():
-            return run_dir / name, partial
-    return None, False
+    """The run's trajectory and whether it is partial: ``trajectory.parquet`` or
+    ``trajectory.csv``, else the ``trajectory.partial/`` or ``trajectory.partial.csv`` of an
+    interrupted or killed run (:func:`vc_traci.outputs.find_table`)."""
+    found = find_table(run_dir, "trajectory")
+    return (None, False) if found is None else (found[0], found[2])
 
 
 def _read_trajectory(run_dir: Path, columns: list[str]):
     """(frame, " (partial)" or "") of the run's trajectory; (None, "") without one. A partial
-    file is read up to its last whole line."""
-    path, partial = trajectory_file(run_dir)
-    if path is None:
+    table is read up to its last whole part or line."""
+    found = find_table(run_dir, "trajectory")
+    if found is None:
         return None, ""
-    if partial:
-        frame = read_csv_whole_lines(path)
-        frame = (
-            frame[columns] if set(columns) <= set(frame.columns) else pd.DataFrame(columns=columns)
-        )
-        return _ids_as_text(frame), " (partial)"
-    return pd.read_csv(path, usecols=columns, dtype=dict.fromkeys(_TEXT & set(columns), str)), ""
-
-
-_TEXT = {"train", "edge"}  # ids: "01" is not the number 1
-
-
-def _ids_as_text(frame: pd.DataFrame) -> pd.DataFrame:
-    for c in _TEXT & set(frame.columns):
-        frame[c] = frame[c].astype(str)
-    return frame
+    partial = found[2]
+    return read_table(run_dir, "trajectory", columns, partial=partial), (
+        " (partial)" if partial else ""
+    )
 
 
 def _summary(run_dir: Path) -> dict:
@@ -215,14 +201,13 @@ def _x_on_lane(shape: np.ndarray, length: float, pos: float) -> float:
 def plot_coupling_graph(
     run_dir: Path, path: Path | None = None, summary: dict | None = None
 ) -> Path | None:
-    """For runs with couplings (``couplings.csv``): every train's x coordinate on the network
+    """For runs with couplings (the couplings table): every train's x coordinate on the network
     [km] against time [min], coloured by the edge it started on (its branch), couplings as
     green and decouplings as red triangles: convoys forming where branches merge and splitting
     before they part. On a line laid out along x (metro_line, y_line) x is the chainage."""
-    events_file = run_dir / "couplings.csv"
-    if not events_file.is_file():
+    if find_table(run_dir, "couplings", partial=False) is None:
         return None
-    events = pd.read_csv(events_file)
+    events = read_table(run_dir, "couplings", partial=False)
     if events.empty:
         return None
     traj, partial = _read_trajectory(run_dir, ["time", "train", "edge", "lane_pos"])
@@ -277,7 +262,7 @@ def plot_coupling_graph(
 def plot_run(run_dir: str | Path, summary: dict | None = None) -> list[Path]:
     """All figures of a run folder (``summary``: its summary.json, if not written yet);
     returns the paths written. A folder of an interrupted or killed run (its
-    ``*.partial.csv``) gets the train graph and the RBD margin, titled "(partial)"; the
+    partial tables) gets the train graph and the RBD margin, titled "(partial)"; the
     station throughput needs summary.json."""
     run_dir = Path(run_dir)
     made = [

@@ -64,7 +64,7 @@ def test_run_accepts_the_sumocfg_and_writes_provenance_and_figures(metro_copy, t
     # Output files get the umask's permissions, not mkstemp's 0600.
     umask = os.umask(0)
     os.umask(umask)
-    for name in ("summary.json", "trajectory.csv", "train_graph.png"):
+    for name in ("summary.json", "trajectory.parquet", "stations.parquet", "train_graph.png"):
         assert stat.S_IMODE((out / name).stat().st_mode) == 0o666 & ~umask, name
 
 

@@ -87,6 +87,7 @@ def test_schema_defaults_are_the_code_defaults():
 def test_schema_choices_are_the_code_choices():
     choices = {
         ("", "station_policy"): config.STATION_POLICIES,
+        ("", "output_format"): config.OUTPUT_FORMATS,
         ("controller", "formulation"): FORMULATIONS,
         ("controller", "class_k"): CLASS_K_KINDS,
         ("controller", "backend"): BACKENDS,
@@ -113,6 +114,7 @@ def test_top_level_defaults_are_the_loaders(metro_copy):
     assert s.step_length_s == config_schema.default("", "step_length_s")
     assert s.trajectory_every_s == config_schema.default("", "trajectory_every_s")
     assert s.station_policy == config_schema.default("", "station_policy")
+    assert s.output_format == config_schema.default("", "output_format") == "parquet"
 
 
 def test_every_documented_default_loads(metro_copy):

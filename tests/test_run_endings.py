@@ -1,6 +1,7 @@
 """Runs that end by themselves and keep what they did: ``--end``, the deadlock stop (exit code 3),
-outputs streamed to ``*.partial.csv`` during the run, ``PARTIAL.json`` after SIGINT/SIGTERM
-(exit code 130), partial files that pandas reads after SIGKILL."""
+outputs streamed to partial files during the run (``*.partial/`` parquet parts or
+``*.partial.csv``), ``PARTIAL.json`` after SIGINT/SIGTERM (exit code 130), partial files that
+pandas reads after SIGKILL, in either format."""
 
 import json
 import os
@@ -12,14 +13,28 @@ import time
 from pathlib import Path
 
 import pandas as pd
+import pyarrow.parquet as pq
 import pytest
 
 from vc_traci.config import load_scenario
-from vc_traci.outputs import SUMO_TRAJECTORY_COLUMNS, read_csv_whole_lines
+from vc_traci.outputs import (
+    SUMO_TRAJECTORY_COLUMNS,
+    TABLES,
+    find_table,
+    part_files,
+    read_csv_whole_lines,
+    read_table,
+)
 from vc_traci.sumo.runner import run_scenario
 
 ROOT = Path(__file__).resolve().parents[1]
 PARTIALS = ("trajectory.partial.csv", "stations.partial.csv", "passes.partial.csv")
+PARQUET_PARTIALS = ("trajectory.partial", "stations.partial", "passes.partial", "headways.partial")
+
+
+def _no_partial_tables(out: Path) -> bool:
+    return all(find_table(out, t, partial=True) is None for t in TABLES)
+
 
 VTYPE = """  <vType id="metro" vClass="subway" length="100" minGap="10" maxSpeed="30" decel="1.5"
          emergencyDecel="1.8" sigma="0" carFollowModel="Rail" trainType="custom" mass="383000"
@@ -75,9 +90,9 @@ def test_end_overrides_the_scenario(tmp_path):
     s = json.loads((out / "summary.json").read_text())
     assert s["sim_s"] == pytest.approx(60.0) and s["ended"] == "end_time"
     assert s["deadlock"] is None
-    traj = pd.read_csv(out / "trajectory.csv")
+    traj = read_table(out, "trajectory")
     assert traj["time"].max() <= 60.0
-    assert not [p for p in PARTIALS if (out / p).exists()]
+    assert _no_partial_tables(out)
     assert not (out / "PARTIAL.json").exists()
 
 
@@ -103,9 +118,9 @@ def test_deadlock_stops_the_run_exit_3(blocked, tmp_path):
     assert s["ended"] == "deadlock" and s["deadlock"]["trains_on_network"] == 2
     # The leader stops about 75 s in; the follower closes up behind it; 30 s later: stop.
     assert 60.0 < s["sim_s"] < 200.0, s["sim_s"]
-    traj = pd.read_csv(out / "trajectory.csv")
+    traj = read_table(out, "trajectory")
     assert list(traj.columns) == SUMO_TRAJECTORY_COLUMNS and traj["time"].max() <= s["sim_s"]
-    assert not [p for p in PARTIALS if (out / p).exists()]
+    assert _no_partial_tables(out)
     assert wall < 20.0
 
 
@@ -142,7 +157,7 @@ def test_long_dwell_and_empty_network_are_no_deadlock(straight_scenario, tmp_pat
     out = tmp_path / "out"
     s = run_scenario(load_scenario(d), out, progress=False).summary
     assert s["ended"] == "no_vehicles" and s["deadlock"] is None
-    traj = pd.read_csv(out / "trajectory.csv")
+    traj = read_table(out, "trajectory")
     span = traj.groupby("train")["time"].agg(["min", "max"])
     assert (traj[traj.train == "a"]["speed"] < 0.01).sum() >= 55  # a dwelt about 60 s ...
     assert span.loc["b", "max"] > 100.0  # ... while b ran
@@ -150,10 +165,10 @@ def test_long_dwell_and_empty_network_are_no_deadlock(straight_scenario, tmp_pat
     assert s["sim_s"] > 700.0  # and c ran to the end of the track
 
 
-def _start(out: Path):
+def _start(out: Path, fmt: str = "parquet"):
     return subprocess.Popen(
         [sys.executable, "-m", "vc_traci", "run", "metro_line", "--out", str(out)]
-        + ["--no-plots", "--no-progress"],
+        + ["--no-plots", "--no-progress", "--format", fmt],
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
@@ -161,21 +176,29 @@ def _start(out: Path):
     )
 
 
+def _rows(path: Path) -> int:
+    """Lines of a streamed CSV, rows of the whole parts of a streamed parquet folder."""
+    if path.is_dir():
+        return sum(pq.ParquetFile(p).metadata.num_rows for p in part_files(path))
+    return path.read_bytes().count(b"\n") if path.is_file() else 0
+
+
 def _wait_for_rows(proc, path: Path, rows: int, timeout_s: float = 15.0) -> None:
-    """Until the streamed ``path`` holds at least ``rows`` lines (some flushes happened)."""
+    """Until the streamed ``path`` holds at least ``rows`` lines or rows (some flushes
+    happened)."""
     t0 = time.perf_counter()
     while time.perf_counter() - t0 < timeout_s:
         assert proc.poll() is None, proc.communicate()
-        if path.is_file() and path.read_bytes().count(b"\n") > rows:
+        if _rows(path) > rows:
             return
         time.sleep(0.1)
     proc.kill()
     raise AssertionError(f"{path} did not grow to {rows} lines in {timeout_s} s")
 
 
-def test_sigkill_leaves_partial_files_pandas_reads(tmp_path):
+def test_sigkill_leaves_partial_csv_files_pandas_reads(tmp_path):
     out = tmp_path / "out"
-    proc = _start(out)
+    proc = _start(out, "csv")
     traj = out / "trajectory.partial.csv"
     _wait_for_rows(proc, traj, 2000)
     os.kill(proc.pid, signal.SIGKILL)
@@ -202,11 +225,43 @@ def test_sigkill_leaves_partial_files_pandas_reads(tmp_path):
     assert (out / "train_graph.png").is_file() and (out / "vc.toml").is_file()
 
 
+def test_sigkill_halfway_leaves_readable_partial_parquet(tmp_path):
+    """SIGKILL in the middle of a parquet run: every table's part files up to the last flush
+    are readable, by plain pandas (the folder) and by read_table; a part being written when
+    the kill came (a temporary ".part-*" file) is left out."""
+    out = tmp_path / "out"
+    proc = _start(out)
+    traj = out / "trajectory.partial"
+    _wait_for_rows(proc, traj, 2000)
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.communicate()
+    assert proc.returncode == -signal.SIGKILL
+    assert not (out / "summary.json").exists() and not (out / "PARTIAL.json").exists()
+    assert not (out / "trajectory.parquet").exists()
+    # A part torn by the kill: its temporary name is skipped by pandas and read_table.
+    (traj / ".part-999999.parquet.tmp").write_bytes(b"PAR1 torn")
+    for name in PARQUET_PARTIALS:
+        plain = pd.read_parquet(out / name)  # plain pandas reads the folder ...
+        assert read_table(out, name.split(".")[0]).equals(plain)  # ... and so does the reader
+    frame = read_table(out, "trajectory")
+    assert list(frame.columns) == SUMO_TRAJECTORY_COLUMNS and len(frame) >= 2000
+    assert frame["time"].is_monotonic_increasing and frame["speed"].notna().all()
+    assert not frame.duplicated(["time", "train"]).any()
+    assert frame["train"].dtype == "str" and frame["feasible"].dtype == bool
+    assert len(read_table(out, "passes")) > 0
+    # python -m analysis draws the partial folder, its figures titled "(partial)".
+    proc = subprocess.run(
+        [sys.executable, "-m", "analysis", str(out)], capture_output=True, text=True, cwd=ROOT
+    )
+    assert proc.returncode == 0, proc.stderr
+    assert (out / "train_graph.png").is_file()
+
+
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
 def test_interrupt_writes_partial_json_exit_130(tmp_path, sig):
     out = tmp_path / "out"
     proc = _start(out)
-    _wait_for_rows(proc, out / "trajectory.partial.csv", 2000)
+    _wait_for_rows(proc, out / "trajectory.partial", 2000)
     proc.send_signal(sig)
     _, err = proc.communicate(timeout=20)
     assert proc.returncode == 130, err
@@ -216,8 +271,9 @@ def test_interrupt_writes_partial_json_exit_130(tmp_path, sig):
     partial = json.loads((out / "PARTIAL.json").read_text())
     assert partial["partial"] is True and partial["reason"] == "interrupted"
     assert partial["signal"] == sig.name and partial["sim_s"] > 0
-    assert set(PARTIALS) <= set(partial["files"])
-    traj = pd.read_csv(out / "trajectory.partial.csv")
+    assert set(PARQUET_PARTIALS) <= set(partial["files"]) and partial["format"] == "parquet"
+    assert "*.partial/ (parquet parts)" in lines[0]
+    traj = pd.read_parquet(out / "trajectory.partial")
     # Everything up to the stop was flushed: the samples reach the time it stopped at.
     assert len(traj) == partial["rows"]["trajectory"]
     assert traj["time"].max() >= partial["sim_s"] - 1.0

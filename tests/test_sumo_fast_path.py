@@ -23,7 +23,7 @@ from vc_traci.config import load_scenario
 from vc_traci.sumo.runner import run_scenario
 folder, out, end, io, compiled = sys.argv[1:6]
 s = dataclasses.replace(load_scenario(folder), end_s=float(end))
-r = run_scenario(s, out, progress=False, round_csv=False,
+r = run_scenario(s, out, progress=False, round_csv=False, output_format="csv",
                  listener_options={"io": io, "compiled": compiled == "1",
                                    "resend_every_step": compiled != "1"})
 print(json.dumps(r.summary))
@@ -49,8 +49,8 @@ def _assert_same(tmp_path, folder, end_s):
     ref = _run(folder, tmp_path / "ref", end_s, "subscriptions", False)
     for name in TABLES:
         a, b = tmp_path / "fast" / name, tmp_path / "ref" / name
-        if b.is_file():
-            assert filecmp.cmp(a, b, shallow=False), name
+        assert b.is_file(), name  # the CSV tables, compared byte for byte
+        assert filecmp.cmp(a, b, shallow=False), name
     for key in ref:
         if key not in SAME:
             assert fast[key] == ref[key], key

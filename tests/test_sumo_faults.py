@@ -7,11 +7,11 @@ recorder's and one recomputed from a trajectory sampled every step.
 import json
 import shutil
 
-import pandas as pd
 import pytest
 
 from vc_traci.config import load_scenario
 from vc_traci.errors import ConfigError
+from vc_traci.outputs import read_table
 from vc_traci.studies.safety import run_fault, write_fault_scenario
 from vc_traci.sumo import connection
 from vc_traci.sumo.plugin import VirtualCouplingListener
@@ -69,7 +69,7 @@ def test_listener_refuses_a_sumo_that_teleports(straight_scenario):
 
 def test_invalid_values_of_teleporting_trains_never_reach_outputs(tmp_path):
     """The --no-vc baseline with quick teleports: vehicles in transit report SUMO's invalid
-    value; it must not appear in trajectory.csv or summary.json."""
+    value; it must not appear in the trajectory or summary.json."""
     scenario = load_scenario(METRO)
     from dataclasses import replace
 
@@ -80,11 +80,12 @@ def test_invalid_values_of_teleporting_trains_never_reach_outputs(tmp_path):
     )
     log = (out / "sumo" / "sumo.log").read_text()
     assert "Teleporting vehicle" in log  # the test exercises teleports
-    traj = pd.read_csv(out / "trajectory.csv")
+    traj = read_table(out, "trajectory")
     numbers = traj.select_dtypes("number").to_numpy()
     assert not (numbers <= INVALID / 2).any()
     assert str(int(INVALID)) not in (out / "summary.json").read_text()
-    assert str(int(INVALID)) not in (out / "trajectory.csv").read_text()
+    for column in ("train", "edge"):
+        assert not traj[column].str.contains(str(int(INVALID))).any()
 
 
 def test_follower_runs_off_the_end_behind_its_predecessor(straight_scenario, tmp_path):

@@ -3,11 +3,11 @@ followers entering ahead of their predecessor (found by an adversarial run, issu
 
 import json
 
-import pandas as pd
 import pytest
 from conftest import build_net
 
 from vc_traci.cli import main
+from vc_traci.outputs import read_table
 
 VTYPE = """<vType id="metro" vClass="subway" length="100" minGap="10" maxSpeed="22.22"
  decel="1.5" emergencyDecel="1.8" sigma="0" carFollowModel="Rail" trainType="custom"
@@ -76,7 +76,7 @@ def test_followers_keep_the_speed_limits_of_junction_curves(tmp_path):
     assert s["max_follower_overspeed_mps"] <= 1e-6
     net = sumolib.net.readNet(str(d / "n.net.xml"), withInternal=True)
     limit = {lane.getID(): lane.getSpeed() for e in net.getEdges() for lane in e.getLanes()}
-    traj = pd.read_csv(out / "trajectory.csv")
+    traj = read_table(out, "trajectory")
     traj = traj[traj.edge.str.startswith(":")]
     assert len(traj) > 0  # the trains crossed the curves
     lanes = traj.edge + "_0"
@@ -98,7 +98,7 @@ def test_a_follower_departing_on_a_later_edge_gets_its_route_coordinate(tmp_path
     s = json.loads((out / "summary.json").read_text())
     assert s["collisions"] == 0 and s["true_gap_overlaps"] == 0
     assert abs(s["min_rbd_margin_m"]) < 1.0  # they start d0 apart: margin 0, not 1100 m
-    traj = pd.read_csv(out / "trajectory.csv")
+    traj = read_table(out, "trajectory")
     first = traj[traj.time == traj.time.min()].set_index("train").position
     assert first["c0.0"] == pytest.approx(2000.0 + 1500.0, abs=30.0)  # e1 is ~2 km long
 

@@ -5,10 +5,10 @@ import re
 import shutil
 from pathlib import Path
 
-import pandas as pd
 import pytest
 
 from vc_traci.cli import main
+from vc_traci.outputs import read_table
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -39,7 +39,7 @@ def test_vc_run_outputs(metro_copy, tmp_path, capsys):
         assert key in summary
     stations = {s["station"] for s in summary["stations"]}
     assert {"S01", "S02", "S03"} <= stations
-    traj = pd.read_csv(out / "trajectory.csv")
+    traj = read_table(out, "trajectory")
     for col in (
         "time",
         "train",
@@ -56,13 +56,13 @@ def test_vc_run_outputs(metro_copy, tmp_path, capsys):
         assert col in traj.columns
     followers = traj[traj.train.str.endswith((".1", ".2"))]
     assert followers["force_ref"].notna().all()
-    st = pd.read_csv(out / "stations.csv")
+    st = read_table(out, "stations")
     assert list(st.columns) == ["station", "train", "convoy", "arrival", "departure", "dwell"]
     # Followers dwell because their predecessor dwells: every train of c00 stops at S02.
     s02 = st[(st.station == "S02") & (st.convoy == "c00")]
     assert set(s02.train) == {"c00.0", "c00.1", "c00.2"}
     assert (s02.dwell > 10).all()
-    hw = pd.read_csv(out / "headways.csv")
+    hw = read_table(out, "headways")
     assert list(hw.columns) == ["station", "train", "predecessor", "headway_s", "kind"]
     assert (hw.headway_s > 0).all()
     assert (out / "sumo" / "stops.xml").exists() and (out / "sumo" / "collisions.xml").exists()
@@ -75,7 +75,7 @@ def test_no_vc_baseline_leaves_every_train_to_sumo(metro_copy, tmp_path, capsys)
     summary = json.loads((out / "summary.json").read_text())
     assert summary["mode"] == "sumo_rail" and summary["followers"] == 0
     assert summary["collisions"] == 0 and summary["infeasible_steps"] == 0
-    hw = pd.read_csv(out / "headways.csv")
+    hw = read_table(out, "headways")
     # Fixed block: followers of one convoy are a block apart, far more than under VC.
     s02 = hw[hw.station == "S02"]
     assert s02.headway_s.min() > 30.0
@@ -125,7 +125,7 @@ max_traction = 1.5
     summary = json.loads((out / "summary.json").read_text())
     assert summary["collisions"] == 0
     assert summary["min_rbd_margin_m"] >= -0.01
-    traj = pd.read_csv(out / "trajectory.csv")
+    traj = read_table(out, "trajectory")
     c00 = traj[traj.train.str.startswith("c00.")].groupby("train").position.max()
     assert c00["c00.0"] > 5000.0 and c00["c00.2"] > 5000.0  # the convoy runs together
 

@@ -4,10 +4,10 @@ comparison with a real SUMO run per signalling mode."""
 import math
 
 import numpy as np
-import pandas as pd
 import pytest
 
 from vc_traci.config import load_scenario
+from vc_traci.outputs import read_table
 from vc_traci.studies import theory as th
 from vc_traci.studies.capacity import run_in_child, write_saturated_scenario
 
@@ -126,7 +126,7 @@ def saturated_runs(tmp_path_factory):
             scenario, root / mode / "scenario", mode, 2, duration_s=700.0
         )
         run_in_child(str(folder), str(root / mode), mode)
-        out[mode] = (folder, pd.read_csv(root / mode / "headways.csv"))
+        out[mode] = (folder, read_table(root / mode, "headways"))
     return out
 
 

@@ -14,6 +14,7 @@ from pathlib import Path
 import pytest
 
 from vc_traci.config import load_scenario
+from vc_traci.outputs import read_table
 
 ROOT = Path(__file__).resolve().parents[1]
 Y_LINE = ROOT / "sumo_scenarios" / "y_line"
@@ -78,8 +79,8 @@ def test_y_line_short_run_has_no_collision(y_copy, tmp_path, vc):
         # Nobody is sent to the other far branch: a follower at rest at T4, 15 m before the
         # exit signal, when its leader passed J2 used to take its leader's route (a 30 m
         # release margin read as "cannot stop any more").
-        events = (tmp_path / "out" / "couplings.csv").read_text()
-        assert "route_taken" not in events
+        events = read_table(tmp_path / "out", "couplings")
+        assert "route_taken" not in set(events["event"])
         assert s["followers"] == 6 + s["couplings"]  # the static pairs and the coupled trains
         assert s["sumo_emergency_braking_warnings"] == 0
     else:
@@ -107,11 +108,9 @@ def _assert_coupled_trains_dwell_their_own_time(folder: Path, out: Path):
     """A train coupled dynamically keeps its own timetable: it dwells its own duration at
     every station even when its new leader arrived earlier and leaves first (it used to
     leave with the leader: B00 dwelt 9.3 s of its 40 s at T1)."""
-    import pandas as pd
-
-    events = pd.read_csv(out / "couplings.csv", dtype=str)
+    events = read_table(out, "couplings")
     coupled = set(events.loc[events["event"] == "coupling", "follower"])
-    stops = pd.read_csv(out / "stations.csv", dtype={"train": str, "station": str})
+    stops = read_table(out, "stations")
     scheduled = _scheduled_dwells(folder)
     # Every train called at every station of its own route.
     assert sorted(zip(stops["train"], stops["station"], strict=True)) == sorted(scheduled)
@@ -164,8 +163,8 @@ def test_circuit_dynamic_follower_takes_the_predecessors_route_when_too_late_to_
     folder = _dynamic_circuit(tmp_path, seed=1)
     s = run_child(folder, tmp_path / "out", True, 600.0)
     assert s["collisions"] == 0 and s["min_rbd_margin_m"] >= -0.01
-    events = (tmp_path / "out" / "couplings.csv").read_text()
-    assert "route_taken" in events and s["couplings"] > 0
+    events = read_table(tmp_path / "out", "couplings")
+    assert "route_taken" in set(events["event"]) and s["couplings"] > 0
 
 
 @pytest.mark.parametrize(

@@ -12,6 +12,7 @@ import math
 import sys
 
 from .errors import VcTraciError
+from .outputs import OUTPUT_FORMATS
 
 MAX_STEPS = 10_000_000  # a run of more steps than this is refused (memory and time)
 EXIT_DEADLOCK = 3  # run: stopped because no train moved for deadlock_after_s
@@ -182,6 +183,8 @@ def _cmd_run(args) -> int:
         scenario = replace(scenario, end_s=args.end)
     if args.deadlock_after is not None:
         scenario = replace(scenario, deadlock_after_s=args.deadlock_after)
+    if args.output_format is not None:
+        scenario = replace(scenario, output_format=args.output_format)
     extra = list(args.sumo_args or [])
     if args.seed is not None:
         extra += ["--seed", str(args.seed)]
@@ -377,6 +380,14 @@ def build_parser() -> argparse.ArgumentParser:
         metavar='"ARGS"',
         help='more SUMO options, e.g. "--fcd-output fcd.xml --no-warnings" (FCD: replay in '
         "sumo-gui)",
+    )
+    p.add_argument(
+        "--format",
+        dest="output_format",
+        choices=OUTPUT_FORMATS,
+        help="format of the tables (trajectory, stations, headways, passes, couplings): "
+        "parquet (full precision) or csv (rounded to physical precision) (default: vc.toml's "
+        "output_format, parquet)",
     )
     p.add_argument("--no-plots", action="store_true", help="write no figures")
     p.add_argument("--gui", action="store_true", help="run in sumo-gui (through traci)")

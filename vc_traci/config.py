@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from . import checks, config_schema
-from .config_schema import STATION_POLICIES
+from .config_schema import OUTPUT_FORMATS, STATION_POLICIES
 from .control.channel import DelayEpisode
 from .control.controller import ControllerParams
 from .control.train import TrainParams, check_follower_pair
@@ -143,6 +143,7 @@ class Scenario:
     vtypes: dict[str, VTypeInfo] = field(default_factory=dict, repr=False)
     coupling: CouplingParams = field(default_factory=CouplingParams)
     deadlock_after_s: float = 600.0  # no train moved for this long: the run stops (deadlock)
+    output_format: str = "parquet"  # the run's tables: "parquet" or "csv"
 
     def train_for(self, vtype: str) -> TrainParams:
         """The physics of a vType's trains: ``[trains.<vType>]``, else ``[train]``."""
@@ -971,6 +972,12 @@ def load_scenario(path: str | Path) -> Scenario:
         src,
         STATION_POLICIES,
     )
+    output_format = checks.string(
+        data.get("output_format", config_schema.default("", "output_format")),
+        "output_format",
+        src,
+        OUTPUT_FORMATS,
+    )
     for name in ("controller", "train", "trains", "convoys", "t2t"):
         if name in data:
             what = "a table of [trains.<vType>] tables" if name == "trains" else "a table"
@@ -1031,4 +1038,5 @@ def load_scenario(path: str | Path) -> Scenario:
         vtypes,
         coupling,
         deadlock_after,
+        output_format,
     )

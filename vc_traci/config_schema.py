@@ -16,6 +16,7 @@ from .control.controller import FORMULATIONS, INFEASIBLE_BRAKING
 from .control.controller import PLAUSIBLE as CONTROLLER_RANGES
 from .control.qp import BACKENDS
 from .control.train import PLAUSIBLE as TRAIN_RANGES
+from .outputs import OUTPUT_FORMATS
 
 STATION_POLICIES = ("convoy", "sequential")
 
@@ -107,7 +108,7 @@ KEYS: tuple[Key, ...] = (
         _NUM,
         "s",
         1.0,
-        "sampling of `trajectory.csv`",
+        "sampling of the trajectory table",
         ">= `step_length_s`, <= 1e9",
     ),
     Key(
@@ -128,6 +129,17 @@ KEYS: tuple[Key, ...] = (
         "convoy",
         "`convoy`: a convoy shares a platform; `sequential`: one train per platform",
         choices=STATION_POLICIES,
+    ),
+    Key(
+        "",
+        "output_format",
+        _STR,
+        "",
+        "parquet",
+        "format of `run`'s tables (trajectory, stations, headways, passes, couplings): "
+        "`parquet` (`<table>.parquet`, full precision) or `csv` (`<table>.csv`, rounded) "
+        "(`run --format`)",
+        choices=OUTPUT_FORMATS,
     ),
     Key(
         "",

@@ -269,11 +269,13 @@ def _render(
             f"step_length_s = {toml_value(step)}", f"SUMO step and control period [s]; {step_note}"
         ),
         _line(
-            f"trajectory_every_s = {toml_value(max(1.0, step))}", "sampling of trajectory.csv [s]"
+            f"trajectory_every_s = {toml_value(max(1.0, step))}",
+            "sampling of the trajectory table [s]",
         ),
         _line("# end_s = 3600.0", "end of the run [s]; default: the sumocfg's end"),
         _line("# deadlock_after_s = 600.0", "stop when no train has moved for this long [s]"),
         _line('# station_policy = "convoy"', 'or "sequential": one train per platform'),
+        _line('# output_format = "parquet"', 'or "csv": the format of the run\'s tables'),
         "",
         '[controller]                 # the code\'s defaults, but formulation = "discrete"',
     ]

@@ -201,6 +201,7 @@ def write_saturated_scenario(
         f"end_s = {float(duration_s)!r}",
         "trajectory_every_s = 2.0",
         f'station_policy = "{policy}"',
+        f'output_format = "{scenario.output_format}"',
         "[controller]",
     ]
     lines += [f"{k} = {_toml(v)}" for k, v in ctrl.items()]

@@ -93,7 +93,7 @@ def jobs_for(platforms, sizes, modes=MODES) -> list[Job]:
 
 
 def measure(run_dir: Path, mode: str, min_passes: int, warmup_s: float | None = None):
-    """Steady-state station metrics of a finished run folder (from its ``passes.csv``).
+    """Steady-state station metrics of a finished run folder (from its passes table).
 
     Independent trains (fixed and moving block) count each train as its own convoy. Returns
     ``(stations, capacity, warmup_s, summary)`` (:func:`analysis.metrics.station_summary`,
@@ -103,7 +103,7 @@ def measure(run_dir: Path, mode: str, min_passes: int, warmup_s: float | None = 
     from analysis import metrics
 
     summary = json.loads((run_dir / "summary.json").read_text())
-    passes = read_passes(run_dir / "passes.csv")
+    passes = read_passes(run_dir)
     convoy_of = (
         {t: name for name, c in summary["convoys"].items() for t in c}
         if mode == "virtual_coupling"
@@ -126,12 +126,15 @@ def measure(run_dir: Path, mode: str, min_passes: int, warmup_s: float | None = 
     return stations, metrics.line_capacity(stations), warm, summary
 
 
-def read_passes(path: Path):
-    """A ``passes.csv``; station and train ids stay strings (ids such as ``1`` or ``01``
-    would otherwise be read as numbers and match no station or convoy)."""
-    import pandas as pd
+def read_passes(run_dir: Path):
+    """A finished run's passes (``passes.parquet`` or ``passes.csv``); station and train ids
+    stay strings (ids such as ``1`` or ``01`` would otherwise be read as numbers and match no
+    station or convoy). Pass times are taken at their physical precision (1 ms,
+    :data:`vc_traci.outputs.DECIMALS`), as passes.csv has them: the rates of a study do not
+    depend on the format its runs wrote."""
+    from ..outputs import read_table, rounded
 
-    return pd.read_csv(path, dtype={"station": str, "train": str})
+    return rounded(read_table(run_dir, "passes", partial=False))
 
 
 def _initial_convoys(size: int, min_passes: int) -> int:
@@ -151,7 +154,7 @@ def theory_in_child(folder, mode: str, signalling: str):
     return pd.DataFrame(records)
 
 
-def demand_for(passes_csv: Path, warmup_s: float, min_passes: int, size: int) -> int:
+def demand_for(run_dir: Path, warmup_s: float, min_passes: int, size: int) -> int:
     """Convoys a saturated run needs so that every station has ``min_passes`` passes after
     the warm-up, from a run that had too few: the trains that pass a station before the
     warm-up do so whatever follows them (extrapolated at the station's rate where the run
@@ -160,7 +163,7 @@ def demand_for(passes_csv: Path, warmup_s: float, min_passes: int, size: int) ->
 
     from analysis import metrics
 
-    passes = read_passes(passes_csv)
+    passes = read_passes(run_dir)
     need = 0.0
     for _, g in passes.groupby("station"):
         t = g["time"].to_numpy()
@@ -208,7 +211,7 @@ def run_job(
         fewest = min((st["passes"] for st in stations), default=0)
         if fewest >= min_passes or attempt == MAX_ATTEMPTS:
             break
-        n = max(n + 1, demand_for(run_dir / "passes.csv", warm, min_passes, job.convoy_size))
+        n = max(n + 1, demand_for(run_dir, warm, min_passes, job.convoy_size))
     table = theory_in_child(folder, job.mode, vc_signalling)
     theory_of = dict(zip(table["station"], table["trains_per_h"], strict=True))
     for st in stations:

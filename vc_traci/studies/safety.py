@@ -242,6 +242,7 @@ def run_fault(scenario_path, fault: str, dt: float, end_s: float | None = None) 
     from analysis import metrics
 
     from ..config import load_scenario
+    from ..outputs import read_table
     from ..sumo.runner import run_scenario
 
     with tempfile.TemporaryDirectory() as tmp:
@@ -250,7 +251,7 @@ def run_fault(scenario_path, fault: str, dt: float, end_s: float | None = None) 
         s = replace(s, step_length_s=dt, trajectory_every_s=dt, end_s=end_s or s.end_s)
         out = Path(tmp) / "out"
         summary = run_scenario(s, out, progress=False, round_csv=False).summary
-        traj = pd.read_csv(out / "trajectory.csv", usecols=["time", "train", "position", "speed"])
+        traj = read_table(out, "trajectory", ["time", "train", "position", "speed"])
         vtype = {v: info.vtype for v, info in s.vehicles.items()}
         trains = {v: s.train_for(vtype[v]) for v in s.convoy_of}
         margins = metrics.rbd_margins(

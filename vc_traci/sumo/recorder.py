@@ -9,151 +9,38 @@ trains are measured the same way:
 - a *pass*: the front crossing ``PASS_BEYOND_M`` past the platform's end (linearly
   interpolated in time) -- the front-to-front point that headways are measured at.
 
-With a :class:`PartialOutputs`, trajectory samples, stops and passes are appended to
-``*.partial.csv`` files during the run (whole lines, flushed to the OS every FLUSH_EVERY_S
-of wall time or FLUSH_MAX_ROWS buffered samples) and the trajectory is not kept in memory.
+With a :class:`~vc_traci.sumo.streams.PartialOutputs`, trajectory samples, stops and passes are
+appended to the partial files during the run (parquet part files or whole CSV lines, every
+FLUSH_EVERY_S of wall time or FLUSH_MAX_ROWS buffered samples; :mod:`vc_traci.sumo.streams`)
+and the trajectory is not kept in memory.
 """
 
 from __future__ import annotations
 
-import os
-import time
-from pathlib import Path
-
 import numpy as np
 import pandas as pd
 
-from analysis.metrics import (
-    HEADWAY_COLUMNS,
-    STATION_COLUMNS,
-    headway_kind,
-    with_convoy_and_dwell,
-)
-
 from ..control import train
-from ..outputs import SUMO_TRAJECTORY_COLUMNS, read_csv_whole_lines
+from ..outputs import SUMO_TRAJECTORY_COLUMNS, read_table
 from . import recorder_kernel as rk
 from .plugin import INVALID, VirtualCouplingListener
 from .routes import station_arrays
+
+# The stream classes live in .streams; re-exported here for code that imports them from here.
+from .streams import (  # noqa: F401
+    FLUSH_EVERY_S,
+    FLUSH_MAX_ROWS,
+    PASS_COLUMNS,
+    STOP_COLUMNS,
+    CsvStream,
+    ParquetStream,
+    PartialOutputs,
+)
 
 STOPPED_MPS = 0.1
 PASS_BEYOND_M = 1.0
 PLATFORM_TOLERANCE_M = 1.0
 CREEP_M = 0.5  # a dwelling train that moves less than this has not left its stop
-FLUSH_EVERY_S = 2.0  # wall time between appends to the *.partial.csv files
-FLUSH_MAX_ROWS = 200_000  # ... or this many trajectory rows buffered, whichever comes first
-STOP_COLUMNS = ["station", "train", "arrival", "departure"]
-PASS_COLUMNS = ["station", "train", "time"]
-
-
-class CsvStream:
-    """A CSV file written row block by row block: the header at once, then each block as whole
-    lines in one write, flushed to the OS (a killed writer leaves every block before the last
-    whole; :func:`vc_traci.outputs.read_csv_whole_lines` also drops a torn last line)."""
-
-    def __init__(self, path: Path, columns: list[str], tidy=None):
-        self.path, self.columns = Path(path), list(columns)
-        self.tidy = tidy or (lambda frame: frame)
-        self.rows = 0
-        self._fh = open(self.path, "w", encoding="utf-8", newline="")  # noqa: SIM115
-        self._fh.write(pd.DataFrame(columns=self.columns).to_csv(index=False))
-        self._fh.flush()
-
-    def write(self, frame: pd.DataFrame) -> None:
-        if self._fh is None or not len(frame):
-            return
-        self._fh.write(self.tidy(frame[self.columns]).to_csv(index=False, header=False))
-        self._fh.flush()
-        self.rows += len(frame)
-
-    def close(self) -> None:
-        if self._fh is not None:
-            self._fh.close()
-            self._fh = None
-
-
-class PartialOutputs:
-    """The streamed outputs of a run in ``out_dir``: ``trajectory.partial.csv`` (the columns
-    and rounding of trajectory.csv), ``stations.partial.csv`` (every stop as it ends, with its
-    convoy and dwell), ``passes.partial.csv`` and ``headways.partial.csv`` (each pass's
-    headway to the pass before it at its station, as it comes)."""
-
-    NAMES = {
-        "trajectory": "trajectory.partial.csv",
-        "stations": "stations.partial.csv",
-        "passes": "passes.partial.csv",
-        "headways": "headways.partial.csv",
-    }
-
-    def __init__(
-        self,
-        out_dir: Path,
-        convoy_of: dict[str, str],
-        tidy=None,
-    ):
-        self.out_dir = Path(out_dir)
-        self.convoy_of = convoy_of
-        self.last_flush = time.monotonic()
-        columns = {
-            "trajectory": SUMO_TRAJECTORY_COLUMNS,
-            "stations": STATION_COLUMNS,
-            "passes": PASS_COLUMNS,
-            "headways": HEADWAY_COLUMNS,
-        }
-        self._last_pass: dict[str, tuple[str, float]] = {}  # station -> (train, time)
-        self.streams = {
-            key: CsvStream(self.out_dir / name, columns[key], tidy)
-            for key, name in self.NAMES.items()
-        }
-
-    def path(self, key: str) -> Path:
-        return self.streams[key].path
-
-    def due(self, buffered_rows: int) -> bool:
-        return (
-            buffered_rows >= FLUSH_MAX_ROWS or time.monotonic() - self.last_flush >= FLUSH_EVERY_S
-        )
-
-    def write(self, trajectory: pd.DataFrame | None, stops: list, passes: list) -> None:
-        if trajectory is not None:
-            self.streams["trajectory"].write(trajectory)
-        if stops:
-            df = pd.DataFrame(stops, columns=STOP_COLUMNS)
-            self.streams["stations"].write(with_convoy_and_dwell(df, self.convoy_of))
-        if passes:
-            self.streams["passes"].write(pd.DataFrame(passes, columns=PASS_COLUMNS))
-            self.streams["headways"].write(self._headways(passes))
-        self.last_flush = time.monotonic()
-
-    def _headways(self, passes: list) -> pd.DataFrame:
-        """Headways of new passes. A pass is recorded at the step its front crossed the line,
-        with a time within that step: every pass of a later block is later, so this is the
-        headway table of all passes (by time instead of grouped by station)."""
-        rows, of = [], self.convoy_of
-        for station, tid, t in sorted(passes, key=lambda p: p[2]):
-            last = self._last_pass.get(station)
-            if last is not None:
-                kind = headway_kind(of.get(tid, tid), of.get(last[0], last[0]))
-                rows.append((station, tid, last[0], t - last[1], kind))
-            self._last_pass[station] = (tid, t)
-        return pd.DataFrame(rows, columns=HEADWAY_COLUMNS)
-
-    def close(self) -> None:
-        for stream in self.streams.values():
-            stream.close()
-
-    def files(self) -> list[str]:
-        return [p.name for p in (s.path for s in self.streams.values()) if p.is_file()]
-
-    def finalize_trajectory(self, final: Path) -> None:
-        """The streamed trajectory becomes ``final`` (one rename: atomic, no copy)."""
-        self.close()
-        os.replace(self.path("trajectory"), final)
-
-    def remove(self) -> None:
-        self.close()
-        for stream in self.streams.values():
-            stream.path.unlink(missing_ok=True)
 
 
 def _extreme(values: np.ndarray, largest: bool):
@@ -524,13 +411,11 @@ class RunRecorder:
         return pd.DataFrame(data, columns=SUMO_TRAJECTORY_COLUMNS)
 
     def trajectory(self) -> pd.DataFrame:
-        """The trajectory samples; when streamed, read back from the file they went to
-        (``trajectory.csv`` once the run has finished, else the partial file)."""
+        """The trajectory samples; when streamed, read back from the files they went to (the
+        final trajectory once the run has finished, else the partial one)."""
         if self.stream is None:
             return self._frame(self.samples)
-        final = self.stream.out_dir / "trajectory.csv"
-        path = final if final.is_file() else self.stream.path("trajectory")
-        return read_csv_whole_lines(path)
+        return read_table(self.stream.out_dir, "trajectory")
 
     def stop_events(self) -> pd.DataFrame:
         return pd.DataFrame(self.stops, columns=STOP_COLUMNS)

@@ -1,9 +1,11 @@
 """The ``run`` command: one SUMO simulation of a scenario, with or without virtual coupling.
 
-Writes into the output folder: ``trajectory.csv``, ``stations.csv``, ``headways.csv``, SUMO's own
-outputs under ``sumo/`` and, last, ``summary.json`` (its presence marks a finished run). During
-the run the tables are streamed to ``*.partial.csv`` files; a run stopped by SIGINT or SIGTERM
-keeps them and writes ``PARTIAL.json`` instead of ``summary.json``.
+Writes into the output folder: the tables ``trajectory``, ``stations``, ``headways``, ``passes``
+and ``couplings`` (``<table>.parquet``, or ``<table>.csv`` with ``output_format = "csv"``), SUMO's
+own outputs under ``sumo/`` and, last, ``summary.json`` (its presence marks a finished run).
+During the run the tables are streamed to partial files (``<table>.partial/`` part files or
+``<table>.partial.csv``, :mod:`vc_traci.sumo.streams`); a run stopped by SIGINT or SIGTERM keeps
+them and writes ``PARTIAL.json`` instead of ``summary.json``.
 """
 
 from __future__ import annotations
@@ -21,10 +23,11 @@ from analysis import metrics
 from .. import atomic
 from ..config import Scenario
 from ..errors import ConfigError
-from ..outputs import rounded
+from ..outputs import OUTPUT_FORMATS, rounded, table_file
 from . import connection
 from .plugin import COUPLING_COLUMNS, TELEPORT_OPTIONS, VirtualCouplingListener
-from .recorder import PartialOutputs, RunRecorder
+from .recorder import RunRecorder
+from .streams import PartialOutputs, remove_tables, write_table
 from .watch import MotionWatch
 
 GUI_DELAY_MS = 100  # sumo-gui's pause per step, so trains can be followed
@@ -122,15 +125,17 @@ class RunResult:
 class RunInterrupted(KeyboardInterrupt):
     """A run stopped by SIGINT or SIGTERM: its partial result is in ``out_dir``."""
 
-    def __init__(self, out_dir: Path, sim_s: float, signal_name: str):
+    def __init__(self, out_dir: Path, sim_s: float, signal_name: str, output_format="parquet"):
         super().__init__(f"{signal_name} at t = {sim_s:.1f} s")
         self.out_dir, self.sim_s, self.signal_name = out_dir, sim_s, signal_name
+        self.output_format = output_format
 
     @property
     def message(self) -> str:
+        partial = "*.partial.csv" if self.output_format == "csv" else "*.partial/ (parquet parts)"
         return (
             f"interrupted ({self.signal_name}) at t = {self.sim_s:.1f} s: partial result in "
-            f"{self.out_dir} (PARTIAL.json, *.partial.csv; no summary.json)"
+            f"{self.out_dir} (PARTIAL.json, {partial}; no summary.json)"
         )
 
 
@@ -167,6 +172,7 @@ class _StopRequests:
 def write_partial(out_dir: Path, reason: str, sim_s: float, stream: PartialOutputs, **extra):
     """``PARTIAL.json``: this folder holds a run that did not finish, and which files it has."""
     data = {"partial": True, "reason": reason, "sim_s": sim_s, "files": stream.files()}
+    data["format"] = stream.output_format
     data["rows"] = {k: s.rows for k, s in stream.streams.items()}
     data.update(extra)
     atomic.write_json(out_dir / "PARTIAL.json", data)
@@ -241,17 +247,23 @@ def run_scenario(
     round_csv: bool = True,
     warmup_s: float = 0.0,
     listener_options: dict | None = None,
+    output_format: str | None = None,
 ) -> RunResult:
     """Simulate ``scenario``; ``vc=False`` leaves every train to SUMO (the baseline).
 
     ``plots`` draws the run's figures (:func:`analysis.run_plots.plot_run`); ``gui`` runs
     sumo-gui with the scenario's view settings, its window open at the end unless
-    ``quit_on_end``. ``command_line`` is recorded in summary.json. CSV values are rounded to
-    their physical precision (:data:`vc_traci.outputs.DECIMALS`) unless ``round_csv`` is False.
+    ``quit_on_end``. ``command_line`` is recorded in summary.json. The tables are written in
+    ``output_format`` (``parquet`` or ``csv``; default: the scenario's ``output_format``).
+    Parquet values are as computed (full precision); CSV values are rounded to their physical
+    precision (:data:`vc_traci.outputs.DECIMALS`) unless ``round_csv`` is False.
     Station rates count passes after ``warmup_s`` (:func:`analysis.metrics.station_summary`).
     ``listener_options`` go to :class:`VirtualCouplingListener` (e.g. ``io="subscriptions"``,
     ``compiled=False``: the numpy reference; results are the same, only the cost differs).
     """
+    fmt = output_format or scenario.output_format
+    if fmt not in OUTPUT_FORMATS:
+        raise ConfigError("output_format", f"must be one of {OUTPUT_FORMATS}, got {fmt!r}")
     if gui:
         connection.check_display()
     out_dir = Path(out_dir) if out_dir else default_out_dir(scenario, vc)
@@ -267,14 +279,15 @@ def run_scenario(
         if "--delay" not in (extra_sumo_args or []):
             args += ["--delay", str(GUI_DELAY_MS)]  # about real time at 0.1 s steps
     (out_dir / "PARTIAL.json").unlink(missing_ok=True)
+    remove_tables(out_dir)  # an earlier run's tables (either format) are not this run's
     import shutil
 
     shutil.copyfile(scenario.config_file, out_dir / "vc.toml")  # how it was configured
-    tidy = rounded if round_csv else (lambda frame: frame)
+    tidy = rounded if round_csv and fmt == "csv" else (lambda frame: frame)
     convoy_of = scenario.convoy_of
     with _StopRequests() as stop:
         sim = _simulate(
-            scenario, out_dir, args, vc, gui, progress, stop, tidy, convoy_of, listener_options
+            scenario, out_dir, args, vc, gui, progress, stop, tidy, convoy_of, fmt, listener_options
         )
         if sim.ended == "interrupted":
             sim.stream.close()
@@ -287,7 +300,7 @@ def run_scenario(
                 scenario=str(scenario.folder),
                 command_line=command_line,
             )
-            raise RunInterrupted(out_dir, sim.sim_s, stop.signal)
+            raise RunInterrupted(out_dir, sim.sim_s, stop.signal, fmt)
         return _finish(scenario, out_dir, vc, plots, command_line, warmup_s, tidy, sim)
 
 
@@ -303,7 +316,7 @@ class _Simulated(NamedTuple):
     wall_s: float
 
 
-def _simulate(scenario, out_dir, args, vc, gui, progress, stop, tidy, convoy_of, options=None):
+def _simulate(scenario, out_dir, args, vc, gui, progress, stop, tidy, convoy_of, fmt, options=None):
     """The simulation loop, until no vehicle is expected, the end time, a deadlock or a stop
     request; its outputs streamed to the partial files."""
     stream = ended = None
@@ -317,7 +330,7 @@ def _simulate(scenario, out_dir, args, vc, gui, progress, stop, tidy, convoy_of,
                 api, scenario, control=vc, colour_convoys=gui, **(options or {})
             )
             listener_id = api.addStepListener(listener)
-            stream = PartialOutputs(out_dir, convoy_of, tidy)
+            stream = PartialOutputs(out_dir, convoy_of, tidy, fmt)
             recorder = RunRecorder(listener, scenario.trajectory_every_s, stream)
             watch = MotionWatch(listener, scenario, scenario.deadlock_after_s)
             end = scenario.end_s if scenario.end_s is not None else api.simulation.getEndTime()
@@ -362,7 +375,7 @@ def _simulate(scenario, out_dir, args, vc, gui, progress, stop, tidy, convoy_of,
                     out_dir, "interrupted" if interrupted else "error", t, stream, **extra
                 )
                 if interrupted:
-                    raise RunInterrupted(out_dir, t, extra["signal"]) from None
+                    raise RunInterrupted(out_dir, t, extra["signal"], fmt) from None
             if isinstance(err, connection.sumo_errors(api)):
                 raise connection.failure(api, args, err, "SUMO stopped") from None
             raise
@@ -451,12 +464,14 @@ def _finish(
         "station_policy": scenario.station_policy,
         "provenance": provenance(scenario, command_line),
     }
-    # The streamed trajectory is the final one (same rows, columns and rounding): renamed.
-    stream.finalize_trajectory(out_dir / "trajectory.csv")
-    atomic.write_csv(out_dir / "stations.csv", tidy(stops))
-    atomic.write_csv(out_dir / "headways.csv", tidy(headways))
-    atomic.write_csv(out_dir / "passes.csv", tidy(passes))
-    atomic.write_csv(out_dir / "couplings.csv", couplings)
+    # The streamed trajectory is the final one (same rows, columns and values): a CSV renamed,
+    # parquet parts merged into one file.
+    fmt = stream.output_format
+    stream.finalize_trajectory(out_dir / table_file("trajectory", fmt))
+    write_table(out_dir / table_file("stations", fmt), tidy(stops))
+    write_table(out_dir / table_file("headways", fmt), tidy(headways))
+    write_table(out_dir / table_file("passes", fmt), tidy(passes))
+    write_table(out_dir / table_file("couplings", fmt), couplings)
     stream.remove()
     figures = []
     if plots:
