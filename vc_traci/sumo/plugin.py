@@ -1321,6 +1321,7 @@ class VirtualCouplingListener(StepListener):
             self._couple_trains()
         if not (self.control and self.followers):
             self.last_output = None
+            self._resend.clear()
             return True
         if self._to_release:
             for f in sorted(self._to_release & self.handed_over):
