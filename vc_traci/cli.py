@@ -241,6 +241,21 @@ def _cmd_bench_run(args) -> int:
     return 0
 
 
+def _cmd_bench_scale(args) -> int:
+    from .studies.bench_scale import SIZES, format_scale, run_scale_bench, scale_json
+
+    if args.keep is not None:
+        from .atomic import check_out_dir
+
+        check_out_dir(args.keep, "--keep")
+    sizes = list(dict.fromkeys(args.sizes or SIZES))  # a size given twice is run once
+    results = run_scale_bench(sizes, sim_s=args.sim_s, repeats=args.repeats, keep=args.keep)
+    print(format_scale(results))
+    if args.json:
+        print(scale_json(results))
+    return 0
+
+
 def _cmd_compare(args) -> int:
     from .studies.compare import compare, ratio_table
 
@@ -472,6 +487,30 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("--json", action="store_true", help="print a JSON line last")
     p.set_defaults(func=_cmd_bench_run)
+
+    p = sub.add_parser(
+        "bench-scale",
+        help="wall per simulated second vs network size: bare SUMO, --no-vc, VC",
+    )
+    p.add_argument(
+        "--sizes",
+        type=_number(int, 1, 100_000),
+        nargs="+",
+        help="trains on the network at once, one generated scenario each (default: 12 100 300 "
+        "1000 3000)",
+    )
+    p.add_argument(
+        "--sim-s",
+        type=_number(float, 0.0, 1e5, lo_open=True),
+        default=60.0,
+        help="simulated seconds timed per run, from t = 0 [s]",
+    )
+    p.add_argument(
+        "--repeats", type=_number(int, 1, 1000), default=2, help="runs per variant; best of them"
+    )
+    p.add_argument("--keep", metavar="DIR", help="keep the generated scenarios in DIR")
+    p.add_argument("--json", action="store_true", help="print a JSON line last")
+    p.set_defaults(func=_cmd_bench_scale)
 
     p = sub.add_parser("paper", help="reproduce the paper's case study (nominal and delay)")
     p.add_argument("--out", required=True, help="output folder")

@@ -425,3 +425,26 @@ def signal_authority(
                 to_signal = _min(to_signal, sig_coord[j, k] - stop_line_m)
         out[j] = to_signal - position_m[j]
     return False
+
+
+def warm_up() -> None:
+    """Compile (or load from numba's on-disk cache) every kernel of the follower step now, so
+    that the first simulation step does not pay for it (a few seconds on a fresh install)."""
+    if not AVAILABLE:
+        return
+    one = np.ones(1)
+    flag = np.zeros(1, dtype=np.bool_)
+    grid, pairs = np.full((1, 1), np.inf), np.full((1, 1), -1, dtype=np.int64)
+    out = np.empty((9, 1))
+    control_step(
+        one, one, one, one, one, flag, one, one, True, one, True,
+        *(one,) * 11, 10.0, 5.0, 0, 1.0, 1, 0, 0.4, 0.1, one.copy(), out, np.zeros(3),
+    )  # fmt: skip
+    fresh_packets(np.empty((4, 1)), np.empty((4, 1)), one, one, one, 0.0, 1e9, 300.0, 50.0)
+    speed_limits(one, one, grid, grid, grid, grid, one, one, one, 0.1, np.empty(1), np.empty(1))
+    cand, passed = np.empty((1, 1), dtype=np.bool_), np.empty((1, 1), dtype=np.bool_)
+    signal_candidates(
+        grid, cand, pairs, one, one, one, flag, flag, np.zeros(1, dtype=np.int64), one, 1,
+        cand, passed, np.zeros(2, dtype=np.bool_),
+    )  # fmt: skip
+    signal_authority(grid, pairs, cand, cand, passed, np.zeros(2, dtype=np.bool_), one, 1.0, one)

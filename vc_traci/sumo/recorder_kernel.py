@@ -106,3 +106,16 @@ def all_within(position_m, anchor_m, tolerance_m):
         if not abs(position_m[i] - anchor_m[i]) <= tolerance_m:
             return False
     return True
+
+
+def warm_up() -> None:
+    """Compile (or load from the on-disk cache) the recorder's kernels now."""
+    if not AVAILABLE:
+        return
+    one = np.ones(1)
+    station_step(
+        0.0, 0.1, one, one, one.copy(), one, one, one, one.copy(), one.copy(), one.copy(),
+        0.1, 1.0, 0.5, np.zeros(1, dtype=np.int8), np.empty(1), np.empty(1), np.empty(1),
+    )  # fmt: skip
+    finite_extreme(one, True)
+    all_within(one, one, 1.0)

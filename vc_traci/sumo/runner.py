@@ -322,6 +322,13 @@ def _simulate(scenario, out_dir, args, vc, gui, progress, stop, tidy, convoy_of,
     stream = ended = None
     with connection.console_silenced(not gui) as console:
         api = connection.start(args, gui)
+        # Compiled kernels are loaded (or, on a fresh install, compiled) before the clock
+        # starts: the run's wall time is the simulation's.
+        from ..control import kernel
+        from . import recorder_kernel
+
+        kernel.warm_up()
+        recorder_kernel.warm_up()
         wall0 = time.perf_counter()
         listener_id = None
         sim_s = 0.0
