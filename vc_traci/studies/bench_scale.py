@@ -9,7 +9,7 @@ process (libsumo runs one simulation per process):
   loop, timed from after the start to after the loop; it also counts the trains on the network
   (``vehicle.getIDCount()`` after every step);
 - ``no_vc``: ``run_scenario(..., vc=False)``, every train driven by SUMO, with vc_traci's
-  listener and recorder (``summary.json``'s ``wall_s``);
+  listener and recorder (the stepping loop's wall, ``summary.json``'s ``perf.loop_wall_s``);
 - ``vc``: ``run_scenario(..., vc=True)``, the followers under the controller.
 
 The order of the three rotates from one (size, repeat) to the next, so a slow phase of a noisy
@@ -154,7 +154,8 @@ def _child(variant: str, scenario: str, out: str, sim_s: str) -> dict:
     r = runner.run_scenario(s, out, vc=variant == "vc", progress=False, extra_sumo_args=SUMO_EXTRA)
     summary = r.summary
     return {
-        "wall_s": summary["wall_s"],
+        # The stepping loop, as the bare run's (setting up and writing the outputs excluded).
+        "wall_s": summary["perf"]["loop_wall_s"],
         "sim_s": summary["sim_s"],
         "perf": summary["perf"],
         "after_first_step": probe.after_first_step(summary["perf"]),

@@ -344,6 +344,7 @@ def _simulate(scenario, out_dir, args, vc, gui, progress, stop, tidy, convoy_of,
             bar = _progress(expected_end_s(scenario, api), progress, console) if progress else None
             last = 0.0
             follow = scenario.convoys[0][0] if gui and scenario.convoys else None
+            loop0 = time.perf_counter()
             while ended is None:
                 if stop.signal is not None:
                     ended = "interrupted"
@@ -367,6 +368,7 @@ def _simulate(scenario, out_dir, args, vc, gui, progress, stop, tidy, convoy_of,
                     bar.update(now - last)
                     last = now
             sim_s = api.simulation.getTime()
+            listener.loop_wall_s = time.perf_counter() - loop0
             if bar is not None:
                 bar.total = max(round(sim_s, 1), 1e-9)  # the run's real end
                 bar.update(max(sim_s - last, 0.0))
@@ -466,6 +468,8 @@ def _finish(
             "follower_steps": listener.follower_steps,
             "membership_events": listener.membership_events,
             "membership_wall_s": listener.membership_wall_s,
+            # The stepping loop alone [s] (wall_s also counts setting up and the outputs).
+            "loop_wall_s": getattr(listener, "loop_wall_s", None),
         },
         "step_length_s": scenario.step_length_s,
         "station_policy": scenario.station_policy,
