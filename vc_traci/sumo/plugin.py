@@ -603,9 +603,10 @@ class VirtualCouplingListener(StepListener):
         red = np.zeros(len(self._sig_pairs) + 1, dtype=bool)
         wanted = wanted.tolist()
         pairs = [self._sig_pairs[u] for u in wanted]
-        states = self.io.signal_states([t for t, _ in pairs])
-        for u, (_, k), state in zip(wanted, pairs, states, strict=True):
-            red[u] = state[k] not in PROCEED_STATES
+        tls = list(dict.fromkeys(t for t, _ in pairs))  # a signal read once per step
+        state_of = dict(zip(tls, self.io.signal_states(tls), strict=True))
+        for u, (t, k) in zip(wanted, pairs, strict=True):
+            red[u] = state_of[t][k] not in PROCEED_STATES
         return red
 
     def movement_authority(self, f_pos, f_v, p_pos) -> np.ndarray:
@@ -1374,11 +1375,14 @@ class VirtualCouplingListener(StepListener):
                 self._resend.clear()
             changed = np.flatnonzero(changed)
         if len(changed):
+            speeds = v_new[changed]
+            valid = speeds == speeds
+            if not valid.all():
+                changed, speeds = changed[valid], speeds[valid]
             set_speed, fol = self.io.set_speed, self.followers
-            for j, speed in zip(changed.tolist(), v_new[changed].tolist(), strict=True):
-                if speed == speed:
-                    set_speed(fol[j], speed)
-                    self._sent_mps[j] = speed
+            for j, speed in zip(changed.tolist(), speeds.tolist(), strict=True):
+                set_speed(fol[j], speed)
+            self._sent_mps[changed] = speeds
         self.last_command_mps = v_new
         self.last_output, self.last_rx = res.out, res.rx
         return True
