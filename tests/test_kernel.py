@@ -147,7 +147,7 @@ def test_station_step_creep_and_pass_hand_values():
     """The compiled recorder loop: a dwelling train that creeps 0.3 m has not left its stop;
     one that moves 0.7 m from where it stood has, at the time it began to move; a front
     crossing the pass line is interpolated in time."""
-    from vc_traci.sumo import recorder_kernel as rk
+    from vc_traci.sumo import kernels as rk
 
     one = lambda x: np.array([x], dtype=float)  # noqa: E731
     dwell, stop_pos, moving = one(10.0), one(100.0), one(np.nan)

@@ -106,8 +106,7 @@ TESTS_FOR_FILE = {
     "vc_traci/sumo/routes.py": PLUGIN + ["tests/test_sumo_geometry.py"],
     "vc_traci/sumo/recorder.py": METRICS + ["tests/test_sumo_faults.py"],
     "vc_traci/control/kernel.py": CONTROL + ["tests/test_mutation_kills_sumo.py"],
-    "vc_traci/sumo/recorder_kernel.py": METRICS
-    + ["tests/test_sumo_faults.py", "tests/test_kernel.py"],
+    "vc_traci/sumo/kernels.py": METRICS + ["tests/test_sumo_faults.py", "tests/test_kernel.py"],
     "analysis/metrics.py": METRICS,
 }
 
@@ -142,7 +141,7 @@ CH, CT = "vc_traci/control/channel.py", "vc_traci/control/controller.py"
 PL, RO, RC = "vc_traci/sumo/plugin.py", "vc_traci/sumo/routes.py", "vc_traci/sumo/recorder.py"
 ME = "analysis/metrics.py"
 FS = "vc_traci/control/follower_step.py"
-KE, RK = "vc_traci/control/kernel.py", "vc_traci/sumo/recorder_kernel.py"
+KE, RK = "vc_traci/control/kernel.py", "vc_traci/sumo/kernels.py"
 
 # fmt: off
 MUTANTS = [

@@ -37,6 +37,7 @@ from ..control.follower_step import FollowerStep
 from ..control.speed_limits import SpeedProfile
 from ..control.stopping import StationStops
 from ..errors import ConfigError
+from . import kernels as rk
 from . import vehicle_io
 from .routes import RouteGeometry, padded, shifted
 
@@ -1173,8 +1174,12 @@ class VirtualCouplingListener(StepListener):
         speed, distance, route_ids, index = self.io.read(self.ids)
         # A vehicle in transit (teleporting) reports SUMO's invalid value for all of these:
         # it becomes NaN here, so it never reaches the math or an output as a number.
-        # (Valid speeds and odometers are >= 0: one reduction each finds SUMO's invalid value.)
-        self._any_invalid = len(speed) > 0 and min(speed.min(), distance.min()) <= INVALID
+        if len(speed) == len(self._route_index) and rk.AVAILABLE:
+            flags = rk.read_checks(speed, distance, index, self._route_index, INVALID)
+        else:
+            flags = int(bool(len(speed)) and min(speed.min(), distance.min()) <= INVALID)
+            flags |= 2 * bool((index < self._route_index).any())
+        self._any_invalid = bool(flags & 1)
         if self._any_invalid:
             invalid = (speed == INVALID) | (distance == INVALID)
             speed[invalid] = distance[invalid] = np.nan
@@ -1194,9 +1199,9 @@ class VirtualCouplingListener(StepListener):
         # Route changes: a new route id, or a drop of the route index (a rerouter may assign a
         # named route again). Compared in bulk against the last step (rows of vehicles that
         # came since hold their values at departure); per vehicle only when something changed.
-        drop = index < self._route_index
         changed = []
-        if route_ids != self._route_ids or drop.any():
+        if flags & 2 or route_ids != self._route_ids:
+            drop = index < self._route_index
             changed = [
                 v
                 for v, rid, d in zip(self.ids, route_ids, drop.tolist(), strict=True)

@@ -22,7 +22,7 @@ import pandas as pd
 
 from ..control import train
 from ..outputs import SUMO_TRAJECTORY_COLUMNS, read_table
-from . import recorder_kernel as rk
+from . import kernels as rk
 from .plugin import INVALID, VirtualCouplingListener
 from .routes import station_arrays
 
@@ -305,7 +305,7 @@ class RunRecorder:
         self._prev_pos = pos
 
     def _stations_compiled(self, t: float, n: int) -> None:
-        """:meth:`_stations` through :func:`vc_traci.sumo.recorder_kernel.station_step`."""
+        """:meth:`_stations` through :func:`vc_traci.sumo.kernels.station_step`."""
         vc = self.vc
         if len(self._flags) != n:
             self._flags = np.zeros(n, dtype=np.int8)

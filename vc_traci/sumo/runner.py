@@ -325,10 +325,10 @@ def _simulate(scenario, out_dir, args, vc, gui, progress, stop, tidy, convoy_of,
         # Compiled kernels are loaded (or, on a fresh install, compiled) before the clock
         # starts: the run's wall time is the simulation's.
         from ..control import kernel
-        from . import recorder_kernel
+        from . import kernels
 
         kernel.warm_up()
-        recorder_kernel.warm_up()
+        kernels.warm_up()
         wall0 = time.perf_counter()
         listener_id = None
         sim_s = 0.0

@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..config import Scenario
-from . import recorder_kernel as rk
+from . import kernels as rk
 from .plugin import VirtualCouplingListener
 
 MOVED_M = 0.1  # a vehicle this far [m] from where the quiet spell began has moved

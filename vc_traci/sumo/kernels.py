@@ -1,4 +1,5 @@
-"""Compiled per-step loops of the recorder and the deadlock watch (numba, see
+"""Compiled per-step loops of the SUMO adapter: the recorder's, the deadlock watch's and the
+listener's read checks (numba, see
 :mod:`vc_traci.control.kernel`): the same tests as their numpy versions, one call per step
 instead of a dozen small-array operations."""
 
@@ -119,3 +120,18 @@ def warm_up() -> None:
     )  # fmt: skip
     finite_extreme(one, True)
     all_within(one, one, 1.0)
+    read_checks(one, one, one, one, -1.0)
+
+
+@jit
+def read_checks(speed_mps, odometer_m, route_index, last_route_index, invalid):
+    """One pass over a step's reads (the listener's ``read_state``): bit 0 when any speed or
+    odometer is SUMO's invalid value (a vehicle in transit; valid values are >= 0), bit 1
+    when any route index dropped since the last step (a new route)."""
+    flags = 0
+    for i in range(len(speed_mps)):
+        if speed_mps[i] <= invalid or odometer_m[i] <= invalid:
+            flags |= 1
+        if route_index[i] < last_route_index[i]:
+            flags |= 2
+    return flags
