@@ -210,7 +210,9 @@ class _FirstStepProbe:
     @classmethod
     def install(cls, runner) -> _FirstStepProbe:
         probe = cls()
-        base = runner.VirtualCouplingListener
+        base = getattr(runner, "VirtualCouplingListener", None)
+        if not isinstance(base, type):  # the runner changed: time the run without the probe
+            return probe
 
         class Probed(base):
             def __init__(self, *args, **kwargs):
