@@ -282,7 +282,7 @@ class VirtualCouplingListener(StepListener):
         self.stop_plan: dict[str, list[tuple[float, float]]] = {}
         self.stop_ids: dict[str, list[tuple[str, float]]] = {}  # (station, dwell) still ahead
         self.route_id_of: dict[str, str] = {}
-        self.route_index_of: dict[str, int] = {}  # a rerouter may keep the id: the index drops
+        self.route_index_of: dict[str, int] = {}  # at departure (a rerouter may keep the id)
         self._route_ids: list[str] = []  # per row, as last read
         self._route_index = np.zeros(0)
         # Rows of the tracked arrays follow departure order: each vehicle's departure number
@@ -1244,8 +1244,7 @@ class VirtualCouplingListener(StepListener):
         for v in vids:
             i = self.row_of[v]
             if self._road(i).startswith(":") or not np.isfinite(self.position[i]):
-                self.route_index_of[v] = 1 << 30  # seen again next step
-                self._route_index[i] = 1 << 30
+                self._route_index[i] = 1 << 30  # seen again next step
                 self._route_ids[i] = ""
                 continue  # inside a junction: take the new route when on an edge again
             new = self.geometry.route(tuple(api.vehicle.getRoute(v)))
