@@ -1114,7 +1114,6 @@ class VirtualCouplingListener(StepListener):
         keep = None
         if arrived:
             rows = sorted(r for r in (self.row_of.get(v) for v in arrived) if r is not None)
-            follower_index = None
             for vid in arrived:
                 f = self.follower_of.get(vid)
                 row = self.row_of.get(vid)
@@ -1129,9 +1128,7 @@ class VirtualCouplingListener(StepListener):
                 # it from here.
                 if f in arrived or row is None or f not in self._follower_set:
                     continue
-                if follower_index is None:
-                    follower_index = {x: j for j, x in enumerate(self.followers)}
-                j = follower_index[f]
+                j = self.followers.index(f)
                 left_at = self.position[row] + self.p_offset[j]  # in the follower's frame
                 if self.route_info[f]["end"] - left_at > LEFT_ELSEWHERE_M:
                     self._to_release.add(f)
