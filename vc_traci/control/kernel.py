@@ -58,10 +58,7 @@ def jit(fn):
     return njit(cache=True, nogil=True, error_model="numpy")(fn) if AVAILABLE else fn
 
 
-_jit = jit
-
-
-@_jit
+@jit
 def _min(a, b):
     # np.minimum: NaN if either is NaN, else the lesser (the first on ties)
     if a <= b or a != a:
@@ -69,14 +66,14 @@ def _min(a, b):
     return b
 
 
-@_jit
+@jit
 def _max(a, b):
     if a >= b or a != a:
         return a
     return b
 
 
-@_jit
+@jit
 def _alpha(b, kind, gain):
     if kind == 0:
         out = b * b
@@ -87,7 +84,7 @@ def _alpha(b, kind, gain):
     return out if gain == 1.0 else gain * out
 
 
-@_jit
+@jit
 def _dalpha(b, kind, gain):
     if kind == 0:
         return 2.0 * gain * b
@@ -96,7 +93,7 @@ def _dalpha(b, kind, gain):
     return gain
 
 
-@_jit
+@jit
 def speed_limits(
     position_m,
     speed_mps,
@@ -148,7 +145,7 @@ def speed_limits(
         out_track_limit[j] = limits_mps[j, idx if idx > 0 else 0]
 
 
-@_jit
+@jit
 def control_step(
     position_m,
     speed_mps,
@@ -323,7 +320,7 @@ def control_step(
     return infeasible_steps
 
 
-@_jit
+@jit
 def fresh_packets(current, held, position_m, speed_mps, accel_mps2, t_s, max_p, max_v, max_a):
     """Channel fast path: every predecessor's packet of this step, sent now, is plausible
     (:func:`vc_traci.control.channel.plausible`) and delivered at once. Writes the packets
@@ -346,7 +343,7 @@ def fresh_packets(current, held, position_m, speed_mps, accel_mps2, t_s, max_p, 
     return ok
 
 
-@_jit
+@jit
 def signal_candidates(
     sig_coord,
     sig_merge,
@@ -406,7 +403,7 @@ def signal_candidates(
     return count
 
 
-@_jit
+@jit
 def signal_authority(
     sig_coord, sig_pair, sig_merge, cand, passed, red, position_m, stop_line_m, out
 ):

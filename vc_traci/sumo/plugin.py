@@ -39,7 +39,7 @@ from ..control.stopping import StationStops
 from ..errors import ConfigError
 from . import kernels as rk
 from . import vehicle_io
-from .routes import RouteGeometry, padded, shifted
+from .routes import RouteGeometry, padded, shifted, widen
 
 _log = logging.getLogger(__name__)
 INVALID = -1073741824.0  # SUMO's INVALID_DOUBLE_VALUE (libsumo.INVALID_DOUBLE_VALUE)
@@ -166,24 +166,12 @@ def _empty_columns() -> dict:
     }
 
 
-def _take(column: np.ndarray, rows: np.ndarray) -> np.ndarray:
-    return column[rows]
-
-
 def _padded_block(values: list, name: str, width: int) -> np.ndarray:
     dtype, pad = FOLLOWER_COLUMNS[name]
     block = np.full((len(values), width), pad, dtype=dtype)
     for i, v in enumerate(values):
         block[i, : len(v)] = v
     return block
-
-
-def _widen(column: np.ndarray, name: str, width: int) -> np.ndarray:
-    if column.shape[1] >= width:
-        return column
-    dtype, pad = FOLLOWER_COLUMNS[name]
-    extra = np.full((column.shape[0], width - column.shape[1]), pad, dtype=dtype)
-    return np.concatenate([column, extra], axis=1)
 
 
 def _append_rows(cols: dict, rows: list[dict]) -> None:
@@ -199,7 +187,7 @@ def _append_rows(cols: dict, rows: list[dict]) -> None:
         else:
             width = max([cols[name].shape[1]] + [len(v) for v in values])
             cols[name] = np.concatenate(
-                [_widen(cols[name], name, width), _padded_block(values, name, width)]
+                [widen(cols[name], width, pad), _padded_block(values, name, width)]
             )
 
 
@@ -210,7 +198,7 @@ def _set_row(cols: dict, j: int, row: dict) -> None:
             cols[name][j] = row[name]
         else:
             width = max(cols[name].shape[1], len(row[name]))
-            cols[name] = _widen(cols[name], name, width)
+            cols[name] = widen(cols[name], width, pad)
             cols[name][j] = _padded_block([row[name]], name, width)[0]
 
 
@@ -456,7 +444,7 @@ class VirtualCouplingListener(StepListener):
         self.followers += added
         self._follower_set = current | set(added)
         self.p_offset = np.concatenate([self.p_offset[kept], np.zeros(len(added))])
-        cols = self._f_cols = {k: _take(v, kept) for k, v in self._f_cols.items()}
+        cols = self._f_cols = {k: v[kept] for k, v in self._f_cols.items()}
         new = set(added)
         dirty = [f for f in self._dirty if f in self._follower_set and f not in new]
         self._dirty = set()

@@ -24,7 +24,7 @@ from ..control import train
 from ..outputs import SUMO_TRAJECTORY_COLUMNS, read_table
 from . import kernels as rk
 from .plugin import INVALID, VirtualCouplingListener
-from .routes import station_arrays
+from .routes import station_arrays, widen
 
 # The stream classes live in .streams; re-exported here for code that imports them from here.
 from .streams import (  # noqa: F401
@@ -50,14 +50,6 @@ def _extreme(values: np.ndarray, largest: bool):
     if not values.size or np.isnan(values).all():
         return 0.0, False
     return (np.nanmax(values) if largest else np.nanmin(values)), True
-
-
-def _widen(a: np.ndarray, width: int, fill=np.inf) -> np.ndarray:
-    """Pad a 2-D array of rows with ``fill`` to ``width`` columns."""
-    if a.shape[1] >= width:
-        return a
-    extra = np.full((a.shape[0], width - a.shape[1]), fill, dtype=a.dtype)
-    return np.concatenate([a, extra], axis=1)
 
 
 def _valid(values: np.ndarray) -> np.ndarray:
@@ -176,9 +168,9 @@ class RunRecorder:
         vc = self.vc
         sid, start, end = station_arrays([vc.route_info[v] for v in new])
         width = max(self._start.shape[1], start.shape[1])
-        self._sid = np.concatenate([_widen(self._sid, width, ""), _widen(sid, width, "")])
-        self._start = np.concatenate([_widen(self._start, width), _widen(start, width)])
-        self._end = np.concatenate([_widen(self._end, width), _widen(end, width)])
+        self._sid = np.concatenate([widen(self._sid, width, ""), widen(sid, width, "")])
+        self._start = np.concatenate([widen(self._start, width), widen(start, width)])
+        self._end = np.concatenate([widen(self._end, width), widen(end, width)])
         n = len(new)
         self._next = np.concatenate([self._next, np.zeros(n, dtype=int)])
         for name in ("_dwell_since", "_stop_pos", "_moving_since"):
@@ -203,13 +195,13 @@ class RunRecorder:
         sid, start, end = station_arrays([vc.route_info[vc.ids[r]] for r in rows])
         width = max(self._start.shape[1], start.shape[1])
         self._sid, self._start, self._end = (
-            _widen(self._sid, width, ""),
-            _widen(self._start, width),
-            _widen(self._end, width),
+            widen(self._sid, width, ""),
+            widen(self._start, width),
+            widen(self._end, width),
         )
-        self._sid[rows] = _widen(sid, width, "")
-        self._start[rows] = _widen(start, width)
-        self._end[rows] = _widen(end, width)
+        self._sid[rows] = widen(sid, width, "")
+        self._start[rows] = widen(start, width)
+        self._end[rows] = widen(end, width)
         self._gather()
 
     def update(self) -> None:

@@ -147,6 +147,14 @@ def padded(rows: list[list[tuple]], fills: tuple) -> tuple[np.ndarray, ...]:
     return tuple(out)
 
 
+def widen(rows: np.ndarray, width: int, fill=np.inf) -> np.ndarray:
+    """A padded 2-D array (one row per vehicle) padded with ``fill`` to ``width`` columns."""
+    if rows.shape[1] >= width:
+        return rows
+    extra = np.full((rows.shape[0], width - rows.shape[1]), fill, dtype=rows.dtype)
+    return np.concatenate([rows, extra], axis=1)
+
+
 def station_arrays(infos: list[dict]):
     """Per vehicle padded arrays of station ids, platform start and end coordinates."""
     return padded([i["stations"] for i in infos], ("", np.inf, np.inf))
