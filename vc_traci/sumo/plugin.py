@@ -399,8 +399,7 @@ class VirtualCouplingListener(StepListener):
         self._added.append(vid)
         self._dropped.discard(vid)
         self.follower_of[self.predecessor_of[vid]] = vid
-        while api.vehicle.getStops(vid):
-            api.vehicle.replaceStop(vid, 0, "")
+        self._remove_sumo_stops(vid)
         self.handed_over.add(vid)
 
     def _stop_points(self, vid: str) -> dict[str, float]:
@@ -1258,6 +1257,11 @@ class VirtualCouplingListener(StepListener):
             self.route_version += 1
             self._rebuild_arrays()
 
+    def _remove_sumo_stops(self, vid: str) -> None:
+        """SUMO's stops override setSpeed: a follower's stops are the controller's."""
+        while self.api.vehicle.getStops(vid):
+            self.api.vehicle.replaceStop(vid, 0, "")
+
     def _take_sumo_stops(self, v: str, ahead: list, points: dict, position_m: float) -> list:
         """A follower's new route (a rerouter's named route) brings SUMO stops along. SUMO's
         stops override setSpeed, so, as at the hand-over, the controller's plan takes them
@@ -1274,8 +1278,7 @@ class VirtualCouplingListener(StepListener):
             and st.stoppingPlaceID not in have
             and points[st.stoppingPlaceID] > position_m
         ]
-        while api.vehicle.getStops(v):
-            api.vehicle.replaceStop(v, 0, "")
+        self._remove_sumo_stops(v)
         return sorted(ahead + extra, key=lambda stop: points[stop[0]])
 
     def predecessor_state(self):
