@@ -73,6 +73,9 @@ RELEASE_MARGIN_M = 30.0  # a diverging follower is released this much before it 
 LEFT_ELSEWHERE_M = 50.0  # a predecessor leaving farther than this before its follower's end
 OPENING_ZONE_M = 1500.0  # before a release the follower opens the gap to SUMO's own following
 SUMO_RAIL_FOLLOW_MARGIN_M = 50.0  # MSCFModel_Rail::followSpeed: margin behind a train >= 30 km/h
+# Devices that change a vehicle's route during the run (``has.<device>.device``).
+ROUTING_DEVICES = ("rerouting", "taxi")
+ROUTE_CHECK_STEPS = 10  # every vehicle's route read at least this often (routes_can_change off)
 SPEED_MODE_SUMO = 31  # SUMO's default: safe speed, limits, right of way, signals
 # Rail signal states that let a train pass (SUMO: G/g green, O/o off).
 PROCEED_STATES = "GgOo"
@@ -236,6 +239,7 @@ class VirtualCouplingListener(StepListener):
         io: str = "auto",
         compiled: bool | None = None,
         resend_every_step: bool = False,
+        routes_can_change: bool = True,
     ):
         super().__init__()
         self.api = api
@@ -273,6 +277,19 @@ class VirtualCouplingListener(StepListener):
         self.route_index_of: dict[str, int] = {}  # at departure (a rerouter may keep the id)
         self._route_ids: list[str] = []  # per row, as last read
         self._route_index = np.zeros(0)
+        # Route changes are looked for in every vehicle's route id and index each step, unless
+        # the loop's owner knows that only SUMO can change routes and nothing on the network
+        # does (no rerouters): then only the vehicles of ``_route_watch`` are read each step
+        # (a rerouting or taxi device, a route this listener set) and every vehicle each
+        # ROUTE_CHECK_STEPS, a check that counts a change elsewhere in
+        # ``unexpected_route_changes`` (and handles it, late).
+        self.routes_can_change = routes_can_change
+        self._route_watch: set[str] = set()
+        self._route_rows_key: tuple | None = None
+        self._route_rows = np.zeros(0, dtype=np.int64)
+        self._route_watch_ids: list[str] = []
+        self._reads = 0
+        self.unexpected_route_changes = 0
         # Rows of the tracked arrays follow departure order: each vehicle's departure number
         # (``_seq_of``) makes ``row_of`` a binary search over ``_seq``, with nothing to rebuild
         # when vehicles come or go.
@@ -335,11 +352,16 @@ class VirtualCouplingListener(StepListener):
         self._invalid = np.zeros(0, dtype=bool)
         self._any_invalid = False
         # Vehicles whose SUMO leader is read each step: every train ever handed over (a
-        # subscription, once made, keeps reporting; the getters mirror that exactly).
+        # subscription, once made, keeps reporting; the getters mirror that exactly, and
+        # SUMO's state after a step depends on which leaders were asked for). The followers
+        # come first, in follower order; what was read, and for which followers.
         self._leader_watch: set[str] = set()
         self._leader_ids: list[str] = []
         self._leader_rows: list[int] = []
-        self._leader_of: dict = {}
+        self._leads: list = []
+        self._leads_ids: list[str] = []
+        self._leads_followers: list[str] = []
+        self._leader_of: dict | None = {}
         self._f_cols = _empty_columns()
         self._follower_set: set[str] = set()
         self._delay_followers = {d.follower for d in scenario.delays}
@@ -356,6 +378,11 @@ class VirtualCouplingListener(StepListener):
         if vid in self.follower_of:  # its follower now has a predecessor on the network
             self._dirty.add(self.follower_of[vid])
         self.route_id_of[vid] = api.vehicle.getRouteID(vid)
+        if not self.routes_can_change and any(
+            api.vehicle.getParameter(vid, f"has.{device}.device") == "true"
+            for device in ROUTING_DEVICES
+        ):
+            self._route_watch.add(vid)
         # Route coordinate at departure (the odometer starts at 0 there): the start of the
         # departure edge along the route (departEdge may be a later one) + the lane position.
         index = self.route_index_of[vid] = api.vehicle.getRouteIndex(vid)
@@ -417,9 +444,6 @@ class VirtualCouplingListener(StepListener):
         takes), only new and changed followers' rows are computed, so the cost does not grow
         with the number of trains (the stop table of the ``sequential`` policy is the
         exception: rebuilt whole, it is small)."""
-        self._leader_ids = list(self._leader_watch)  # any order: read into a dict
-        if self.io.subscribes:
-            self._leader_rows = [self.row_of[v] for v in self._leader_ids]
         old_followers = self.followers
         dropped = self._dropped | {f for f in self._added if f not in self.handed_over}
         if dropped:
@@ -451,6 +475,9 @@ class VirtualCouplingListener(StepListener):
             _set_row(cols, self.followers.index(f), self._follower_row(f))
         if added:
             _append_rows(cols, [self._follower_row(f) for f in added])
+        self._leader_ids = self.followers + list(self._leader_watch - self._follower_set)
+        if self.io.subscribes:
+            self._leader_rows = [self.row_of[v] for v in self._leader_ids]
         self._derive_follower_arrays()
 
     def _follower_row(self, f: str) -> dict:
@@ -752,6 +779,7 @@ class VirtualCouplingListener(StepListener):
         self._offsets_dirty = pending
         taken = []
         for f, edges in late:
+            self._route_watch.add(f)  # its next read takes the new route's id
             try:
                 api.vehicle.setRoute(f, edges)
             except api.TraCIException as err:
@@ -888,7 +916,7 @@ class VirtualCouplingListener(StepListener):
         differ by the junction lanes each took; the gap is SUMO's geometry, exactly)."""
         for j in np.flatnonzero(self._cross).tolist():
             f = self.followers[j]
-            lead = self._leader_of.get(f)
+            lead = self._leader_map().get(f)
             # Only on one lane: across a junction SUMO may report a train approaching on a
             # conflicting link as the leader, with the gap to the junction.
             same_lane = self._road(self.f_rows[j]) == self._road(self.p_rows[j])
@@ -967,15 +995,26 @@ class VirtualCouplingListener(StepListener):
     def _leaders(self):
         """SUMO's leader of each follower on its path within the look-ahead, as masks (another
         train / its predecessor) and the gap to it [m, front to rear, minGap included]."""
-        of, none = self._leader_of, ("", 0.0)
-        leads = [of.get(f) or none for f in self.followers]
-        n = len(leads)
-        gap = np.fromiter((lead[1] for lead in leads), float, n) + self._f_min_gap
+        none = ("", 0.0)
+        n = len(self.followers)
+        if self._leads_followers is self.followers:
+            leads = [lead or none for lead in self._leads[:n]]
+        else:
+            of = self._leader_map()
+            leads = [of.get(f) or none for f in self.followers]
+        names, gaps = zip(*leads, strict=True) if n else ((), ())
+        gap = np.fromiter(gaps, float, n) + self._f_min_gap
         ids = np.empty(n, dtype=object)
-        ids[:] = [lead[0] for lead in leads]
+        ids[:] = names
         coupled = ids == self._pred_ids
         other = (ids != "") & ~coupled
         return other, coupled, gap
+
+    def _leader_map(self) -> dict:
+        """Follower -> SUMO's leader (id, gap [m]) as read this step (None: no leader)."""
+        if self._leader_of is None:
+            self._leader_of = dict(zip(self._leads_ids, self._leads, strict=True))
+        return self._leader_of
 
     def _convoy_head(self, p_pos: np.ndarray) -> np.ndarray:
         """Front of each follower's convoy leader [m, in the follower's route frame]: its
@@ -1155,7 +1194,17 @@ class VirtualCouplingListener(StepListener):
     def read_state(self) -> None:
         """Positions along the route and speeds of every tracked vehicle, their routes, and
         SUMO's leader of every vehicle whose leader is watched (followers)."""
-        speed, distance, route_ids, index = self.io.read(self.ids)
+        every = self.routes_can_change or self._reads % ROUTE_CHECK_STEPS == 0
+        self._reads += 1
+        if every:
+            speed, distance, route_ids, index = self.io.read(self.ids)
+        else:
+            rows, watched = self._watched_routes()
+            speed, distance, some_ids, some_index = self.io.read(self.ids, watched)
+            route_ids, index = self._route_ids.copy(), self._route_index.copy()
+            for r, rid in zip(rows.tolist(), some_ids, strict=True):
+                route_ids[r] = rid
+            index[rows] = some_index
         # A vehicle in transit (teleporting) reports SUMO's invalid value for all of these:
         # it becomes NaN here, so it never reaches the math or an output as a number.
         if len(speed) == len(self._route_index) and rk.AVAILABLE:
@@ -1169,17 +1218,10 @@ class VirtualCouplingListener(StepListener):
             speed[invalid] = distance[invalid] = np.nan
             self._invalid = invalid
         self.speed, self.position = speed, self.base + distance
-        self._leader_of = (
-            dict(
-                zip(
-                    self._leader_ids,
-                    self.io.leaders(self._leader_ids, self._leader_rows, LEADER_LOOKAHEAD_M),
-                    strict=True,
-                )
-            )
-            if self._leader_ids
-            else {}
-        )
+        # A follower released or coupled later in the step is looked up by name (_leaders).
+        ids = self._leader_ids
+        self._leads = self.io.leaders(ids, self._leader_rows, LEADER_LOOKAHEAD_M) if ids else []
+        self._leads_ids, self._leads_followers, self._leader_of = ids, self.followers, None
         # Route changes: a new route id, or a drop of the route index (a rerouter may assign a
         # named route again). Compared in bulk against the last step (rows of vehicles that
         # came since hold their values at departure); per vehicle only when something changed.
@@ -1192,6 +1234,10 @@ class VirtualCouplingListener(StepListener):
                 if d or rid != self.route_id_of[v]
             ]
         self._route_ids, self._route_index = route_ids, index
+        if changed and not self.routes_can_change:
+            unexpected = [v for v in changed if v not in self._route_watch]
+            self.unexpected_route_changes += len(unexpected)
+            self._route_watch.update(unexpected)
         if changed:
             # SUMO drops a vehicle's speed command when its route is replaced (a rerouter, a
             # setRoute): send it again before the next move.
@@ -1230,6 +1276,7 @@ class VirtualCouplingListener(StepListener):
             if self._road(i).startswith(":") or not np.isfinite(self.position[i]):
                 self._route_index[i] = 1 << 30  # seen again next step
                 self._route_ids[i] = ""
+                self._route_watch.add(v)
                 continue  # inside a junction: take the new route when on an edge again
             new = self.geometry.route(tuple(api.vehicle.getRoute(v)))
             index = api.vehicle.getRouteIndex(v)
@@ -1280,6 +1327,16 @@ class VirtualCouplingListener(StepListener):
         ]
         self._remove_sumo_stops(v)
         return sorted(ahead + extra, key=lambda stop: points[stop[0]])
+
+    def _watched_routes(self) -> tuple[np.ndarray, list[str]]:
+        """Rows and ids of the vehicles of ``_route_watch`` on the network, in row order."""
+        key = (self.rows_version, len(self._route_watch))  # the watch only grows
+        if key != self._route_rows_key:
+            rows = sorted(r for r in map(self.row_of.get, self._route_watch) if r is not None)
+            self._route_rows = np.array(rows, dtype=np.int64)
+            self._route_watch_ids = [self.ids[r] for r in rows]
+            self._route_rows_key = key
+        return self._route_rows, self._route_watch_ids
 
     def predecessor_state(self):
         """(position, speed, accel) each follower's predecessor sends. One that has left the

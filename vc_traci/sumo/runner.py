@@ -333,8 +333,12 @@ def _simulate(scenario, out_dir, args, vc, gui, progress, stop, tidy, convoy_of,
         listener_id = None
         sim_s = 0.0
         try:
+            options = dict(options or {})
+            # This loop runs no user code: only rerouters (and the devices the listener looks
+            # for) can change routes.
+            options.setdefault("routes_can_change", api.rerouter.getIDCount() > 0)
             listener = VirtualCouplingListener(
-                api, scenario, control=vc, colour_convoys=gui, **(options or {})
+                api, scenario, control=vc, colour_convoys=gui, **options
             )
             listener_id = api.addStepListener(listener)
             stream = PartialOutputs(out_dir, convoy_of, tidy, fmt)
@@ -470,6 +474,10 @@ def _finish(
             "membership_wall_s": listener.membership_wall_s,
             # The stepping loop alone [s] (wall_s also counts setting up and the outputs).
             "loop_wall_s": getattr(listener, "loop_wall_s", None),
+            # Routes read every step (rerouters on the network), or only the watched ones'
+            # and everyone's every ROUTE_CHECK_STEPS; a change that check found (expected: 0).
+            "routes_can_change": listener.routes_can_change,
+            "unexpected_route_changes": listener.unexpected_route_changes,
         },
         "step_length_s": scenario.step_length_s,
         "station_policy": scenario.station_policy,

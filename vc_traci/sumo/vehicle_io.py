@@ -6,7 +6,8 @@ subscribing 7 variables of every vehicle roughly doubles SUMO's own step and
 traci's socket each getter is a round trip, so there subscriptions win by far. Both readers
 return the same values (SUMO's state after the step); only their cost differs.
 
-Each step the listener needs speed, odometer, route id and route index of every tracked vehicle,
+Each step the listener needs speed, odometer, route id and route index of every tracked vehicle
+(route id and index only of the vehicles that can be rerouted, where the loop knows which),
 the acceleration of the predecessors and SUMO's leader of each follower. Edge and lane position
 are read only where needed (a trajectory sample, a route change, a coupling check).
 """
@@ -63,14 +64,16 @@ class GetterReader:
     def watch_signal(self, tls: str) -> None:
         pass
 
-    def read(self, ids: list[str]):
-        """(speed [m/s], odometer [m], route ids, route indices) of ``ids``."""
+    def read(self, ids: list[str], route_ids_of=None):
+        """(speed [m/s], odometer [m], route ids, route indices) of ``ids``; route id and index
+        only of ``route_ids_of`` (a subset of ``ids``, in their order) where given."""
         self._ids = ids
         n = len(ids)
         speed = np.fromiter(map(self._speed, ids), float, n)
         distance = np.fromiter(map(self._distance, ids), float, n)
-        route_ids = list(map(self._route_id, ids))
-        index = np.fromiter(map(self._route_index, ids), float, n)
+        some = ids if route_ids_of is None else route_ids_of
+        route_ids = list(map(self._route_id, some))
+        index = np.fromiter(map(self._route_index, some), float, len(some))
         return speed, distance, route_ids, index
 
     def accel(self, ids, rows) -> np.ndarray:
@@ -128,7 +131,7 @@ class SubscriptionReader:
     def watch_signal(self, tls: str) -> None:
         self.api.trafficlight.subscribe(tls, [self.c.TL_RED_YELLOW_GREEN_STATE])
 
-    def read(self, ids: list[str]):
+    def read(self, ids: list[str], route_ids_of=None):
         res = self.api.vehicle.getAllSubscriptionResults()
         c = self.c
         rows = self.rows = [res[v] for v in ids]
@@ -136,8 +139,9 @@ class SubscriptionReader:
         speed = np.fromiter((r[c.VAR_SPEED] for r in rows), float, n)
         distance = np.fromiter((r[c.VAR_DISTANCE] for r in rows), float, n)
         self._accel_all = np.fromiter((r[c.VAR_ACCELERATION] for r in rows), float, n)
-        route_ids = [r[c.VAR_ROUTE_ID] for r in rows]
-        index = np.fromiter((r[c.VAR_ROUTE_INDEX] for r in rows), float, n)
+        some = rows if route_ids_of is None else [res[v] for v in route_ids_of]
+        route_ids = [r[c.VAR_ROUTE_ID] for r in some]
+        index = np.fromiter((r[c.VAR_ROUTE_INDEX] for r in some), float, len(some))
         return speed, distance, route_ids, index
 
     def accel(self, ids, rows) -> np.ndarray:
