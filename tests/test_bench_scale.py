@@ -45,16 +45,19 @@ def test_scaled_scenario_starts_full_and_runs_with_vc(scaled24, tmp_path):
 
 def test_bench_scale_cli_json(tmp_path):
     proc = subprocess.run(
-        [sys.executable, "-m", "vc_traci", "bench-scale", "--sizes", "12", "--sim-s", "5",
+        [sys.executable, "-m", "vc_traci", "bench-scale", "--sizes", "12", "--sim-s", "30",
          "--repeats", "1", "--json"],
         capture_output=True, text=True, cwd=tmp_path, timeout=120,
     )  # fmt: skip
     assert proc.returncode == 0, proc.stderr
     result = json.loads(proc.stdout.strip().splitlines()[-1])
     assert list(result) == ["12"]
-    for key in ("bare", "no_vc", "vc", "us_per_follower_step"):
+    for key in ("bare", "floor", "no_vc", "vc", "us_per_follower_step"):
         assert isinstance(result["12"][key], float) and result["12"][key] > 0
     assert result["12"]["collisions"] == 0
+    # The replay of the VC run's commands ends where the VC run did (same odometers): the
+    # floor is the same run without the reads and the controller.
+    assert result["12"]["floor_exact"] is True
     assert "12 trains, repeat 1/1, vc" in proc.stderr
 
 

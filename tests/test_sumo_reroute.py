@@ -71,10 +71,10 @@ LOOP = textwrap.dedent(
     from vc_traci.sumo.connection import ensure_sumo_home, sumo_binary
     from vc_traci.sumo.plugin import VirtualCouplingListener
     ensure_sumo_home()
-    folder, reroute = sys.argv[1], json.loads(sys.argv[2])
+    folder, reroute, options = sys.argv[1], json.loads(sys.argv[2]), json.loads(sys.argv[3])
     traci.start([sumo_binary(), "-c", folder + "/s.sumocfg", "--no-step-log", "true",
                  "--collision-output", folder + "/coll.xml"])
-    vc = VirtualCouplingListener(traci, load_scenario(folder))
+    vc = VirtualCouplingListener(traci, load_scenario(folder), **options)
     traci.addStepListener(vc)
     over, min_margin, collisions, released_at = 0.0, 1e9, 0, None
     while traci.simulation.getMinExpectedNumber() > 0 and traci.simulation.getTime() < 400:
@@ -94,14 +94,15 @@ LOOP = textwrap.dedent(
     events = [list(e) for e in vc.coupling_events]
     traci.close()
     print(json.dumps({"overspeed": over, "min_margin": min_margin, "collisions": collisions,
-                      "events": events, "released_at": released_at}))
+                      "events": events, "released_at": released_at,
+                      "unexpected": vc.unexpected_route_changes}))
     """
 )
 
 
-def _run(folder, reroute: dict) -> dict:
+def _run(folder, reroute: dict, **options) -> dict:
     proc = subprocess.run(
-        [sys.executable, "-c", LOOP, str(folder), json.dumps(reroute)],
+        [sys.executable, "-c", LOOP, str(folder), json.dumps(reroute), json.dumps(options)],
         capture_output=True,
         text=True,
         timeout=120,
@@ -116,6 +117,16 @@ def test_whole_convoy_rerouted_keeps_coupled_and_follows_the_new_limits(tmp_path
     assert r["collisions"] == 0 and r["min_margin"] >= -1e-9
     # Branch D is 11.11 m/s: the follower meets it (its old route C allowed 22.22 m/s).
     assert r["overspeed"] <= 1e-9
+    assert r["unexpected"] == 0  # routes read every step: nothing is unexpected
+
+
+def test_a_loop_that_said_routes_cannot_change_has_a_reroute_counted(tmp_path):
+    """``routes_can_change=False`` is a promise of the loop's owner (run_scenario makes it where
+    no rerouter exists); a route changed all the same is still found by the check of every
+    vehicle's route every ROUTE_CHECK_STEPS, and counted."""
+    r = _run(_split(tmp_path), {"k.0": "D", "k.1": "D"}, routes_can_change=False)
+    assert r["unexpected"] == 2
+    assert r["events"] == []  # both on D: still coupled
 
 
 @pytest.mark.parametrize("who", ["k.0", "k.1"])

@@ -10,7 +10,12 @@ process (libsumo runs one simulation per process):
   (``vehicle.getIDCount()`` after every step);
 - ``no_vc``: ``run_scenario(..., vc=False)``, every train driven by SUMO, with vc_traci's
   listener and recorder (the stepping loop's wall, ``summary.json``'s ``perf.loop_wall_s``);
-- ``vc``: ``run_scenario(..., vc=True)``, the followers under the controller.
+- ``vc``: ``run_scenario(..., vc=True)``, the followers under the controller;
+- ``floor``: SUMO alone again, but with every command of a VC run replayed at its step and
+  nothing read (:mod:`vc_traci.sumo.replay`). The commands are recorded once per size, in an
+  untimed VC run. This is SUMO's own cost of commanded trains plus the commands: no
+  controller that drives SUMO's trains by ``setSpeed`` can run faster. ``floor_exact`` says
+  whether the replay ended where the VC run did (same odometer sum).
 
 The order of the three rotates from one (size, repeat) to the next, so a slow phase of a noisy
 machine does not always hit the same variant. Every time is the best (minimum) over the
@@ -34,10 +39,11 @@ import tempfile
 import time
 from pathlib import Path
 
+from ..atomic import atomic_path
 from .isolation import exit_with_parent, run_json_child
 
 SIZES = (12, 100, 300, 1000, 3000)
-VARIANTS = ("bare", "no_vc", "vc")
+VARIANTS = ("bare", "floor", "no_vc", "vc")
 SIM_S = 60.0
 REPEATS = 2
 SUMO_EXTRA = ["--no-warnings", "true"]
@@ -67,11 +73,16 @@ def run_scale_bench(
                 f"{info.headway_s:.1f} s per copy, {info.vehicles} vehicles, generated in "
                 f"{time.perf_counter() - t0:.1f} s",
             )
+            commands = Path(tmp) / f"commands_{size}.pickle"
+            recorded = _one("record", info.folder, sim_s, commands)
+            _say(log, f"{size} trains: {recorded['commands']} commands of a VC run recorded")
             runs = {v: [] for v in VARIANTS}
             for r in range(repeats):
                 k = (i + r) % len(VARIANTS)
                 for variant in VARIANTS[k:] + VARIANTS[:k]:
-                    run = _one(variant, info.folder, sim_s)
+                    run = _one(variant, info.folder, sim_s, commands)
+                    if variant == "floor":
+                        run["exact"] = run["odometer_sum_m"] == recorded["odometer_sum_m"]
                     runs[variant].append(run)
                     _say(
                         log,
@@ -91,6 +102,7 @@ def _result(runs: dict) -> dict:
         return min(1e3 * r["wall_s"] / r["sim_s"] for r in runs[v])
 
     bare, no_vc, vc = best("bare"), best("no_vc"), best("vc")
+    floor = best("floor")
     sim_s = runs["vc"][0]["sim_s"]
     steps = runs["vc"][0]["perf"]["follower_steps"]
     added_s = (vc - no_vc) * sim_s / 1e3  # controller's added wall over the run
@@ -104,7 +116,11 @@ def _result(runs: dict) -> dict:
         "no_vc": no_vc,
         "vc": vc,
         "us_per_follower_step": 1e6 * added_s / steps if steps else None,
+        "floor": floor,
         "vc_over_bare": vc / bare,
+        "floor_over_bare": floor / bare,
+        "vc_over_floor": vc / floor,
+        "floor_exact": all(r["exact"] for r in runs["floor"]),
         "no_vc_over_bare": no_vc / bare,
         "vc_over_no_vc": vc / no_vc,
         "vc_realtime_factor": 1e3 / vc,
@@ -125,9 +141,9 @@ def _result(runs: dict) -> dict:
     }
 
 
-def _one(variant: str, scenario: Path, sim_s: float) -> dict:
+def _one(variant: str, scenario: Path, sim_s: float, commands: Path) -> dict:
     with tempfile.TemporaryDirectory(prefix="vc_traci-scale-run-") as out:
-        args = [variant, str(scenario), out, repr(float(sim_s))]
+        args = [variant, str(scenario), out, repr(float(sim_s)), str(commands)]
         return run_json_child("vc_traci.studies.bench_scale", args, f"bench-scale {variant} run")
 
 
@@ -137,9 +153,10 @@ def _say(log, text: str) -> None:
 
 
 # --- the child ------------------------------------------------------------------------------
-def _child(variant: str, scenario: str, out: str, sim_s: str) -> dict:
+def _child(variant: str, scenario: str, out: str, sim_s: str, commands: str) -> dict:
     """One timed run (in the child interpreter): ``wall_s``, ``sim_s`` and, per variant, the
-    train count (bare) or ``perf`` and collisions (no_vc, vc)."""
+    train count (bare), the replay's end (floor) or ``perf`` and collisions (no_vc, vc); or
+    the untimed recording of a VC run's commands into the file ``commands`` (record)."""
     import dataclasses
 
     from ..config import load_scenario
@@ -148,7 +165,12 @@ def _child(variant: str, scenario: str, out: str, sim_s: str) -> dict:
     s = dataclasses.replace(load_scenario(scenario), end_s=float(sim_s))
     if variant == "bare":
         return _bare(s, Path(out))
+    if variant == "floor":
+        return _floor(s, Path(out), Path(commands))
     from ..sumo import runner
+
+    if variant == "record":
+        return _record(s, out, Path(commands))
 
     probe = _FirstStepProbe.install(runner)
     r = runner.run_scenario(s, out, vc=variant == "vc", progress=False, extra_sumo_args=SUMO_EXTRA)
@@ -192,6 +214,40 @@ def _bare(scenario, out: Path) -> dict:
         "mean_trains": count / max(steps, 1),
         "cpu_share": cpu_s / wall_s if wall_s > 0 else None,
     }
+
+
+def _record(scenario, out: str, commands: Path) -> dict:
+    """A VC run with every command it sends to SUMO recorded (pickled to ``commands``)."""
+    import pickle
+
+    from ..sumo import connection, replay, runner
+
+    api = connection.api_module()
+    log = replay.CommandLog(scenario.step_length_s)
+    with replay.recording(api, log):
+        runner.run_scenario(scenario, out, vc=True, progress=False, extra_sumo_args=SUMO_EXTRA)
+    with atomic_path(commands) as tmp:
+        tmp.write_bytes(pickle.dumps(log))
+    return {"commands": len(log), "odometer_sum_m": log.odometer_sum_m}
+
+
+def _floor(scenario, out: Path, commands: Path) -> dict:
+    """SUMO's loop with the recorded commands replayed, nothing read."""
+    import pickle
+
+    from ..sumo import connection, replay, runner
+
+    log = pickle.loads(commands.read_bytes())
+    sumo_dir = out / "sumo"
+    sumo_dir.mkdir(parents=True, exist_ok=True)
+    with connection.console_silenced():
+        api = connection.start(runner.sumo_args(scenario, sumo_dir, SUMO_EXTRA))
+        try:
+            r = replay.replay(api, log, scenario.end_s)
+        finally:
+            api.close()
+    r["cpu_share"] = r.pop("cpu_s") / r["wall_s"] if r["wall_s"] > 0 else None
+    return r
 
 
 class _FirstStepProbe:
@@ -257,15 +313,18 @@ def format_scale(results: dict) -> str:
         return f"{x:{w}.{p}f}" if x is not None else f"{'-':>{w}}"
 
     head = (
-        f"{'trains':>6} {'on net':>7} {'bare':>8} {'no_vc':>8} {'vc':>8} {'vc/bare':>8} "
+        f"{'trains':>6} {'on net':>7} {'bare':>8} {'floor':>8} {'no_vc':>8} {'vc':>8} "
+        f"{'vc/bare':>8} {'floor/bare':>10} {'vc/floor':>8} "
         f"{'no_vc/bare':>10} {'vc/no_vc':>8} {'us/f-step':>9} {'vc x rt':>7} "
         f"{'memb ev/s':>9} {'ms/ev':>6} {'ms/ev>t0':>8} {'coll':>4} {'cpu':>4}"
     )
     lines = [head]
     for size, r in results.items():
         lines.append(
-            f"{size:>6} {f(r['mean_trains'], 7)} {f(r['bare'], 8)} {f(r['no_vc'], 8)} "
-            f"{f(r['vc'], 8)} {f(r['vc_over_bare'], 8, 2)} {f(r['no_vc_over_bare'], 10, 2)} "
+            f"{size:>6} {f(r['mean_trains'], 7)} {f(r['bare'], 8)} {f(r['floor'], 8)} "
+            f"{f(r['no_vc'], 8)} {f(r['vc'], 8)} {f(r['vc_over_bare'], 8, 2)} "
+            f"{f(r['floor_over_bare'], 10, 2)}{'' if r['floor_exact'] else '*'} "
+            f"{f(r['vc_over_floor'], 8, 2)} {f(r['no_vc_over_bare'], 10, 2)} "
             f"{f(r['vc_over_no_vc'], 8, 2)} {f(r['us_per_follower_step'], 9, 2)} "
             f"{f(r['vc_realtime_factor'], 7)} {f(r['membership_events_per_sim_s'], 9, 2)} "
             f"{f(r['membership_ms_per_event'], 6, 2)} "
@@ -278,6 +337,8 @@ def format_scale(results: dict) -> str:
             f"bare/no_vc/vc: ms of wall per simulated second over {any_r['sim_s']:g} sim s from "
             f"t = 0, best of {any_r['repeats']}; on net: mean trains on the network (bare run); "
             "us/f-step: (vc - no_vc) wall per follower-step, the controller's added cost; "
+            "floor: SUMO with the VC run's commands replayed and nothing read, the least any "
+            "setSpeed controller costs (* where the replay did not end where the VC run did); "
             "vc x rt: vc's real-time factor; memb ev/s: steps with trains entering or leaving "
             "per sim s; ms/ev: wall per such step (>t0: without the first step's mass entry); "
             "coll: collisions (max over no_vc and vc runs); cpu: lowest CPU share of a run "
@@ -293,4 +354,4 @@ def scale_json(results: dict) -> str:
 
 
 if __name__ == "__main__":  # child entry point of _one
-    print(json.dumps(_child(*sys.argv[1:5])))
+    print(json.dumps(_child(*sys.argv[1:6])))
