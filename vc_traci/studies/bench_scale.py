@@ -15,7 +15,9 @@ process (libsumo runs one simulation per process):
   nothing read (:mod:`vc_traci.sumo.replay`). The commands are recorded once per size, in an
   untimed VC run. This is SUMO's own cost of commanded trains plus the commands: no
   controller that drives SUMO's trains by ``setSpeed`` can run faster. ``floor_exact`` says
-  whether the replay ended where the VC run did (same odometer sum).
+  whether the replay ended where the VC run did (same odometer sum);
+- ``floor_reads``: the floor plus reading the speed and odometer of every train after each
+  step, the least a controller of all the trains must read.
 
 The order of the three rotates from one (size, repeat) to the next, so a slow phase of a noisy
 machine does not always hit the same variant. Every time is the best (minimum) over the
@@ -43,7 +45,7 @@ from ..atomic import atomic_path
 from .isolation import exit_with_parent, run_json_child
 
 SIZES = (12, 100, 300, 1000, 3000)
-VARIANTS = ("bare", "floor", "no_vc", "vc")
+VARIANTS = ("bare", "floor", "floor_reads", "no_vc", "vc")
 SIM_S = 60.0
 REPEATS = 2
 SUMO_EXTRA = ["--no-warnings", "true"]
@@ -81,7 +83,7 @@ def run_scale_bench(
                 k = (i + r) % len(VARIANTS)
                 for variant in VARIANTS[k:] + VARIANTS[:k]:
                     run = _one(variant, info.folder, sim_s, commands)
-                    if variant == "floor":
+                    if variant.startswith("floor"):
                         run["exact"] = run["odometer_sum_m"] == recorded["odometer_sum_m"]
                     runs[variant].append(run)
                     _say(
@@ -102,7 +104,7 @@ def _result(runs: dict) -> dict:
         return min(1e3 * r["wall_s"] / r["sim_s"] for r in runs[v])
 
     bare, no_vc, vc = best("bare"), best("no_vc"), best("vc")
-    floor = best("floor")
+    floor, floor_reads = best("floor"), best("floor_reads")
     sim_s = runs["vc"][0]["sim_s"]
     steps = runs["vc"][0]["perf"]["follower_steps"]
     added_s = (vc - no_vc) * sim_s / 1e3  # controller's added wall over the run
@@ -120,7 +122,10 @@ def _result(runs: dict) -> dict:
         "vc_over_bare": vc / bare,
         "floor_over_bare": floor / bare,
         "vc_over_floor": vc / floor,
-        "floor_exact": all(r["exact"] for r in runs["floor"]),
+        "floor_reads": floor_reads,
+        "floor_reads_over_bare": floor_reads / bare,
+        "vc_over_floor_reads": vc / floor_reads,
+        "floor_exact": all(r["exact"] for v in ("floor", "floor_reads") for r in runs[v]),
         "no_vc_over_bare": no_vc / bare,
         "vc_over_no_vc": vc / no_vc,
         "vc_realtime_factor": 1e3 / vc,
@@ -165,8 +170,8 @@ def _child(variant: str, scenario: str, out: str, sim_s: str, commands: str) -> 
     s = dataclasses.replace(load_scenario(scenario), end_s=float(sim_s))
     if variant == "bare":
         return _bare(s, Path(out))
-    if variant == "floor":
-        return _floor(s, Path(out), Path(commands))
+    if variant.startswith("floor"):
+        return _floor(s, Path(out), Path(commands), read_states=variant == "floor_reads")
     from ..sumo import runner
 
     if variant == "record":
@@ -231,8 +236,9 @@ def _record(scenario, out: str, commands: Path) -> dict:
     return {"commands": len(log), "odometer_sum_m": log.odometer_sum_m}
 
 
-def _floor(scenario, out: Path, commands: Path) -> dict:
-    """SUMO's loop with the recorded commands replayed, nothing read."""
+def _floor(scenario, out: Path, commands: Path, read_states: bool) -> dict:
+    """SUMO's loop with the recorded commands replayed, nothing read (or only every train's
+    speed and odometer)."""
     import pickle
 
     from ..sumo import connection, replay, runner
@@ -243,7 +249,7 @@ def _floor(scenario, out: Path, commands: Path) -> dict:
     with connection.console_silenced():
         api = connection.start(runner.sumo_args(scenario, sumo_dir, SUMO_EXTRA))
         try:
-            r = replay.replay(api, log, scenario.end_s)
+            r = replay.replay(api, log, scenario.end_s, read_states)
         finally:
             api.close()
     r["cpu_share"] = r.pop("cpu_s") / r["wall_s"] if r["wall_s"] > 0 else None
@@ -313,8 +319,8 @@ def format_scale(results: dict) -> str:
         return f"{x:{w}.{p}f}" if x is not None else f"{'-':>{w}}"
 
     head = (
-        f"{'trains':>6} {'on net':>7} {'bare':>8} {'floor':>8} {'no_vc':>8} {'vc':>8} "
-        f"{'vc/bare':>8} {'floor/bare':>10} {'vc/floor':>8} "
+        f"{'trains':>6} {'on net':>7} {'bare':>8} {'floor':>8} {'+reads':>8} {'no_vc':>8} "
+        f"{'vc':>8} {'vc/bare':>8} {'floor/bare':>10} {'+reads/bare':>11} {'vc/floor':>8} "
         f"{'no_vc/bare':>10} {'vc/no_vc':>8} {'us/f-step':>9} {'vc x rt':>7} "
         f"{'memb ev/s':>9} {'ms/ev':>6} {'ms/ev>t0':>8} {'coll':>4} {'cpu':>4}"
     )
@@ -322,8 +328,10 @@ def format_scale(results: dict) -> str:
     for size, r in results.items():
         lines.append(
             f"{size:>6} {f(r['mean_trains'], 7)} {f(r['bare'], 8)} {f(r['floor'], 8)} "
-            f"{f(r['no_vc'], 8)} {f(r['vc'], 8)} {f(r['vc_over_bare'], 8, 2)} "
+            f"{f(r['floor_reads'], 8)} {f(r['no_vc'], 8)} {f(r['vc'], 8)} "
+            f"{f(r['vc_over_bare'], 8, 2)} "
             f"{f(r['floor_over_bare'], 10, 2)}{'' if r['floor_exact'] else '*'} "
+            f"{f(r['floor_reads_over_bare'], 11, 2)} "
             f"{f(r['vc_over_floor'], 8, 2)} {f(r['no_vc_over_bare'], 10, 2)} "
             f"{f(r['vc_over_no_vc'], 8, 2)} {f(r['us_per_follower_step'], 9, 2)} "
             f"{f(r['vc_realtime_factor'], 7)} {f(r['membership_events_per_sim_s'], 9, 2)} "
@@ -339,6 +347,7 @@ def format_scale(results: dict) -> str:
             "us/f-step: (vc - no_vc) wall per follower-step, the controller's added cost; "
             "floor: SUMO with the VC run's commands replayed and nothing read, the least any "
             "setSpeed controller costs (* where the replay did not end where the VC run did); "
+            "+reads: the floor plus every train's speed and odometer read each step; "
             "vc x rt: vc's real-time factor; memb ev/s: steps with trains entering or leaving "
             "per sim s; ms/ev: wall per such step (>t0: without the first step's mass entry); "
             "coll: collisions (max over no_vc and vc runs); cpu: lowest CPU share of a run "

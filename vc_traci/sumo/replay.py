@@ -16,6 +16,8 @@ from __future__ import annotations
 import contextlib
 import time
 
+import numpy as np
+
 # Every call by which the listener changes a vehicle in SUMO (vehicle domain).
 COMMANDS = ("setSpeed", "setSpeedMode", "replaceStop", "setRoute", "setBusStop", "setColor")
 
@@ -75,14 +77,19 @@ def recording(api, log: CommandLog):
             setattr(owner, attr, fn)
 
 
-def replay(api, log: CommandLog, end_s: float) -> dict:
+def replay(api, log: CommandLog, end_s: float, read_states: bool = False) -> dict:
     """Step the started simulation ``api`` to ``end_s``, sending after each step the commands
-    ``log`` holds for it and reading nothing. Returns ``wall_s`` and ``cpu_s`` of the loop,
-    ``sim_s`` and the end's :func:`odometer_sum` (``odometer_sum_m``)."""
+    ``log`` holds for it and reading nothing; with ``read_states``, reading the speed and the
+    odometer of every vehicle on the network after each step (what any controller of all of
+    them must know, by the cheapest libsumo getters). Returns ``wall_s`` and ``cpu_s`` of the
+    loop, ``sim_s`` and the end's :func:`odometer_sum` (``odometer_sum_m``)."""
     send = {name: getattr(api.vehicle, name) for name in COMMANDS}
     raw = getattr(api, "_libsumo", None)
     if raw is not None and hasattr(raw, "vehicle_setSpeed"):
         send["setSpeed"] = raw.vehicle_setSpeed
+    speed = getattr(raw, "vehicle_getSpeed", api.vehicle.getSpeed)
+    odometer = getattr(raw, "vehicle_getDistance", api.vehicle.getDistance)
+    ids = api.vehicle.getIDList
     by_step, step_s = log.by_step, log.dt_s
     sim = api.simulation
     k = round(sim.getTime() / step_s)
@@ -93,6 +100,10 @@ def replay(api, log: CommandLog, end_s: float) -> dict:
         k += 1
         for name, args in by_step.get(k, ()):
             send[name](*args)
+        if read_states:
+            on = ids()
+            np.fromiter(map(speed, on), float, len(on))
+            np.fromiter(map(odometer, on), float, len(on))
     wall_s, cpu_s = time.perf_counter() - wall0, time.process_time() - cpu0
     return {
         "wall_s": wall_s,
