@@ -77,3 +77,44 @@ def test_dynamic_circuit_fast_path_is_the_reference(tmp_path):
     )
     s = _assert_same(tmp_path, folder, 1500.0)
     assert s["couplings"] > 10 and s["decouplings"] > 0
+
+
+ACCEL_CHILD = """
+import json, sys
+import libsumo
+from vc_traci.config import load_scenario
+from vc_traci.sumo.connection import ensure_sumo_home, sumo_binary
+from vc_traci.sumo.plugin import VirtualCouplingListener
+ensure_sumo_home()
+folder = sys.argv[1]
+libsumo.start([sumo_binary(), "-c", folder + "/metro.sumocfg", "--no-step-log", "true",
+               "--time-to-teleport", "-1"])
+vc = VirtualCouplingListener(libsumo, load_scenario(folder))
+libsumo.addStepListener(vc)
+compared = differ = computed = 0
+while libsumo.simulation.getTime() < 900:
+    libsumo.simulationStep()
+    computed += vc._speed_prev is not None
+    ours = vc.accel.tolist()
+    sumo = [libsumo.vehicle.getAcceleration(v) for v in vc.ids]
+    compared += len(sumo)
+    differ += sum(a != b for a, b in zip(ours, sumo))
+libsumo.close()
+print(json.dumps({"compared": compared, "differ": differ, "computed_steps": computed}))
+"""
+
+
+def test_accelerations_from_speeds_are_sumos_bit_for_bit(tmp_path):
+    """The getter path computes each vehicle's acceleration as (v - v_before) / dt instead of
+    asking SUMO: on metro_line (departures, stops, convoys) it equals getAcceleration exactly."""
+    proc = subprocess.run(
+        [sys.executable, "-c", ACCEL_CHILD, str(ROOT / "sumo_scenarios" / "metro_line")],
+        capture_output=True,
+        text=True,
+        cwd=tmp_path,
+        timeout=300,
+    )
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    r = json.loads(proc.stdout.strip().splitlines()[-1])
+    assert r["computed_steps"] > 8000 and r["compared"] > 50000
+    assert r["differ"] == 0

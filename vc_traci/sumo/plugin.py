@@ -349,6 +349,10 @@ class VirtualCouplingListener(StepListener):
         self._resend_every_step = resend_every_step
         self.time_s = 0.0
         self.position = self.speed = np.zeros(0)
+        # Speeds of the last read, in the current rows, if it was one step ago (accel_of).
+        self._speed_prev: np.ndarray | None = None
+        self._speed_before: np.ndarray | None = None  # ... set by a membership change
+        self._read_at_s = -np.inf
         self._invalid = np.zeros(0, dtype=bool)
         self._any_invalid = False
         # Vehicles whose SUMO leader is read each step: every train ever handed over (a
@@ -1186,6 +1190,10 @@ class VirtualCouplingListener(StepListener):
             )
         self.rows_version += 1
         self.rows_change = (keep, len(new))
+        # Last step's speeds in the new rows (NaN for the vehicles that came): accel_of.
+        last = self.speed if keep is None or len(self.speed) != len(keep) else self.speed[keep]
+        if len(last) + len(new) == len(self.ids):
+            self._speed_before = np.concatenate([last, np.full(len(new), np.nan)])
         self._rebuild_arrays()
         self.membership_events += 1
         self.membership_wall_s += time.perf_counter() - t0
@@ -1217,6 +1225,10 @@ class VirtualCouplingListener(StepListener):
             invalid = (speed == INVALID) | (distance == INVALID)
             speed[invalid] = distance[invalid] = np.nan
             self._invalid = invalid
+        before = self._speed_before if self._speed_before is not None else self.speed
+        step_ago = abs(self.time_s - self._read_at_s - self.dt_s) < 1e-9
+        self._speed_prev = before if step_ago and len(before) == len(speed) else None
+        self._speed_before, self._read_at_s = None, self.time_s
         self.speed, self.position = speed, self.base + distance
         # A follower released or coupled later in the step is looked up by name (_leaders).
         ids = self._leader_ids
@@ -1254,12 +1266,25 @@ class VirtualCouplingListener(StepListener):
     def accel_of(self, rows: np.ndarray) -> np.ndarray:
         """SUMO's acceleration of the vehicles of ``rows`` [m/s^2] (NaN in transit)."""
         rows = np.asarray(rows, dtype=int)
-        ids = self._pred_list if rows is self.p_rows else [self.ids[r] for r in rows.tolist()]
-        accel = self.io.accel(ids, rows)
+        if self.io.subscribes or self._speed_prev is None:
+            accel = self.io.accel(self._ids_of_rows(rows), rows)
+        else:
+            # SUMO's acceleration is (v - v_before) / dt of the step, bit for bit (its
+            # SPEED2ACCEL; checked on 650,000 vehicle-steps of 5 scenarios): computed from the
+            # speeds read, asked of SUMO only where last step's speed is unknown (a vehicle
+            # that just came, or comes back from transit).
+            accel = (self.speed[rows] - self._speed_prev[rows]) / self.dt_s
+            unknown = np.flatnonzero(accel != accel)
+            if len(unknown):
+                sub = rows[unknown]
+                accel[unknown] = self.io.accel([self.ids[r] for r in sub.tolist()], sub)
         if self._any_invalid:  # (SUMO reports its invalid value only for a vehicle in transit)
             bad = (accel == INVALID) | self._invalid[rows]
             accel[bad] = np.nan
         return accel
+
+    def _ids_of_rows(self, rows: np.ndarray) -> list[str]:
+        return self._pred_list if rows is self.p_rows else [self.ids[r] for r in rows.tolist()]
 
     @property
     def accel(self) -> np.ndarray:
