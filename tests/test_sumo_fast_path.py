@@ -118,3 +118,33 @@ def test_accelerations_from_speeds_are_sumos_bit_for_bit(tmp_path):
     r = json.loads(proc.stdout.strip().splitlines()[-1])
     assert r["computed_steps"] > 8000 and r["compared"] > 50000
     assert r["differ"] == 0
+
+
+PAIRS_CHILD = """
+import dataclasses, json, sys
+from vc_traci.config import load_scenario
+from vc_traci.sumo import plugin
+from vc_traci.sumo.runner import run_scenario
+folder, out, few = sys.argv[1:4]
+plugin.FEW_PAIRS = int(few)
+s = dataclasses.replace(load_scenario(folder), end_s=1200.0)
+r = run_scenario(s, out, progress=False, round_csv=False, output_format="csv")
+print(json.dumps(r.summary))
+"""
+
+
+def test_signal_states_by_arrays_and_by_loop_give_the_same_run(tmp_path):
+    """The listener reads which signal pairs are red with a Python loop for a few pairs and with
+    array lookups for many (FEW_PAIRS); forced either way, metro_line's run is the same."""
+    summaries = {}
+    for few in (0, 10**9):
+        proc = subprocess.run(
+            [sys.executable, "-c", PAIRS_CHILD, str(ROOT / "sumo_scenarios" / "metro_line"),
+             str(tmp_path / str(few)), str(few)],
+            capture_output=True, text=True, cwd=ROOT, timeout=300,
+        )  # fmt: skip
+        assert proc.returncode == 0, proc.stderr[-2000:]
+        summaries[few] = json.loads(proc.stdout.strip().splitlines()[-1])
+    for name in TABLES:
+        assert filecmp.cmp(tmp_path / "0" / name, tmp_path / str(10**9) / name, shallow=False)
+    assert summaries[0]["min_rbd_margin_m"] == summaries[10**9]["min_rbd_margin_m"]

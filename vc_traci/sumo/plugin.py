@@ -24,6 +24,7 @@ virtual stopped train just beyond the end of its route, so it runs out and leave
 from __future__ import annotations
 
 import logging
+import operator
 import time
 
 import numpy as np
@@ -79,6 +80,9 @@ ROUTE_CHECK_STEPS = 10  # every vehicle's route read at least this often (routes
 SPEED_MODE_SUMO = 31  # SUMO's default: safe speed, limits, right of way, signals
 # Rail signal states that let a train pass (SUMO: G/g green, O/o off).
 PROCEED_STATES = "GgOo"
+FEW_PAIRS = 32  # _signal_red_pairs: up to this many pairs, a Python loop (measured faster)
+_PROCEEDS = np.zeros(256, dtype=bool)  # by character code
+_PROCEEDS[[ord(c) for c in PROCEED_STATES]] = True
 # SUMO options that would let SUMO teleport a waiting train (a positive value enables them).
 TELEPORT_OPTIONS = (
     "time-to-teleport",
@@ -310,6 +314,8 @@ class VirtualCouplingListener(StepListener):
         self.follower_of: dict[str, str] = {}  # predecessor -> its follower (one at most)
         self._pair_index: dict[tuple[str, int], int] = {}  # (signal, link) -> index, append-only
         self._sig_pairs: list[tuple[str, int]] = []
+        self._pair_signal = self._pair_link = np.zeros(0, dtype=np.int64)  # per pair
+        self._signal_names: list[str] = []
         # Couplings and decouplings: (time [s], event, follower, predecessor, edge, position [m]).
         self.coupling_events: list[tuple] = []
         self._subscribed_signals: set[str] = set()
@@ -539,6 +545,7 @@ class VirtualCouplingListener(StepListener):
         self.follower_max_speed = cols["max_speed"]
         self._f_min_gap = cols["min_gap"]
         self._pred_ids = cols["pred_id"]
+        self._pred_id_list = self._pred_ids.tolist()
         self._simple = cols["simple"]
         self._same_route = cols["same_route"]
         self.virtual_front = cols["virtual_front"]
@@ -619,13 +626,33 @@ class VirtualCouplingListener(StepListener):
 
     def _signal_red_pairs(self, wanted: np.ndarray) -> np.ndarray:
         """:meth:`_signal_red` of the pairs with indices ``wanted``."""
-        red = np.zeros(len(self._sig_pairs) + 1, dtype=bool)
-        wanted = wanted.tolist()
-        pairs = [self._sig_pairs[u] for u in wanted]
-        tls = list(dict.fromkeys(t for t, _ in pairs))  # a signal read once per step
-        state_of = dict(zip(tls, self.io.signal_states(tls), strict=True))
-        for u, (t, k) in zip(wanted, pairs, strict=True):
-            red[u] = state_of[t][k] not in PROCEED_STATES
+        n = len(self._sig_pairs)
+        red = np.zeros(n + 1, dtype=bool)
+        if self._pair_signal.shape[0] != n:  # pairs are append-only: index arrays follow
+            signals = list(dict.fromkeys(t for t, _ in self._sig_pairs))
+            number = {t: i for i, t in enumerate(signals)}
+            self._pair_signal = np.array([number[t] for t, _ in self._sig_pairs], dtype=np.int64)
+            self._pair_link = np.array([k for _, k in self._sig_pairs], dtype=np.int64)
+            self._signal_names = signals
+        if len(wanted) <= FEW_PAIRS:  # a few: plain Python costs less than array calls
+            wanted = wanted.tolist()
+            pairs = [self._sig_pairs[u] for u in wanted]
+            tls = list(dict.fromkeys(t for t, _ in pairs))  # a signal read once per step
+            state_of = dict(zip(tls, self.io.signal_states(tls), strict=True))
+            for u, (t, k) in zip(wanted, pairs, strict=True):
+                red[u] = state_of[t][k] not in PROCEED_STATES
+            return red
+        # Each signal read once; its state string's character at the pair's link, found in
+        # all the states joined (one array lookup for every pair).
+        read, where = np.unique(self._pair_signal[wanted], return_inverse=True)
+        names = self._signal_names
+        states = self.io.signal_states([names[i] for i in read.tolist()])
+        lengths = np.fromiter(map(len, states), np.int64, len(states))
+        link = self._pair_link[wanted]
+        if not (link < lengths[where]).all():
+            raise IndexError("a signal's state has no link of a pair: its program changed?")
+        chars = np.frombuffer("".join(states).encode("latin-1"), dtype=np.uint8)
+        red[wanted] = ~_PROCEEDS[chars[(np.cumsum(lengths) - lengths)[where] + link]]
         return red
 
     def movement_authority(self, f_pos, f_v, p_pos) -> np.ndarray:
@@ -1002,16 +1029,16 @@ class VirtualCouplingListener(StepListener):
         none = ("", 0.0)
         n = len(self.followers)
         if self._leads_followers is self.followers:
-            leads = [lead or none for lead in self._leads[:n]]
+            leads = self._leads[:n]
+            if self.io.subscribes:  # None without a leader (the getters give ("", -1))
+                leads = [lead or none for lead in leads]
         else:
             of = self._leader_map()
             leads = [of.get(f) or none for f in self.followers]
         names, gaps = zip(*leads, strict=True) if n else ((), ())
         gap = np.fromiter(gaps, float, n) + self._f_min_gap
-        ids = np.empty(n, dtype=object)
-        ids[:] = names
-        coupled = ids == self._pred_ids
-        other = (ids != "") & ~coupled
+        coupled = np.fromiter(map(operator.eq, names, self._pred_id_list), bool, n)
+        other = np.fromiter(map(bool, names), bool, n) & ~coupled
         return other, coupled, gap
 
     def _leader_map(self) -> dict:
