@@ -8,8 +8,9 @@ return the same values (SUMO's state after the step); only their cost differs.
 
 Each step the listener needs speed, odometer, route id and route index of every tracked vehicle
 (route id and index only of the vehicles that can be rerouted, where the loop knows which),
-the acceleration of the predecessors and SUMO's leader of each follower. Edge and lane position
-are read only where needed (a trajectory sample, a route change, a coupling check).
+and SUMO's leader of each follower; acceleration only where the listener cannot compute it from
+two steps' speeds (a vehicle that just came). Edge and lane position are read only where needed
+(a trajectory sample, a route change, a coupling check).
 """
 
 from __future__ import annotations
