@@ -84,11 +84,13 @@ import json, sys
 import libsumo
 from vc_traci.config import load_scenario
 from vc_traci.sumo.connection import ensure_sumo_home, sumo_binary
+from vc_traci.sumo import plugin
 from vc_traci.sumo.plugin import VirtualCouplingListener
 ensure_sumo_home()
 folder = sys.argv[1]
 libsumo.start([sumo_binary(), "-c", folder + "/metro.sumocfg", "--no-step-log", "true",
                "--time-to-teleport", "-1"])
+plugin.FEW_ROWS = 0  # computed for every vehicle, however few
 vc = VirtualCouplingListener(libsumo, load_scenario(folder))
 libsumo.addStepListener(vc)
 compared = differ = computed = 0

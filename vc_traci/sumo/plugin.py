@@ -81,6 +81,7 @@ SPEED_MODE_SUMO = 31  # SUMO's default: safe speed, limits, right of way, signal
 # Rail signal states that let a train pass (SUMO: G/g green, O/o off).
 PROCEED_STATES = "GgOo"
 FEW_PAIRS = 32  # _signal_red_pairs: up to this many pairs, a Python loop (measured faster)
+FEW_ROWS = 16  # accel_of: up to this many vehicles, SUMO's getters cost less than the arrays
 _PROCEEDS = np.zeros(256, dtype=bool)  # by character code
 _PROCEEDS[[ord(c) for c in PROCEED_STATES]] = True
 # SUMO options that would let SUMO teleport a waiting train (a positive value enables them).
@@ -1293,7 +1294,7 @@ class VirtualCouplingListener(StepListener):
     def accel_of(self, rows: np.ndarray) -> np.ndarray:
         """SUMO's acceleration of the vehicles of ``rows`` [m/s^2] (NaN in transit)."""
         rows = np.asarray(rows, dtype=int)
-        if self.io.subscribes or self._speed_prev is None:
+        if self.io.subscribes or self._speed_prev is None or len(rows) <= FEW_ROWS:
             accel = self.io.accel(self._ids_of_rows(rows), rows)
         else:
             # SUMO's acceleration is (v - v_before) / dt of the step, bit for bit (its
