@@ -1,5 +1,7 @@
+import json
 import shutil
 import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -40,6 +42,20 @@ eps_c_s = 5.0
 [convoys]
 explicit = [["t.0", "t.1", "t.2"]]
 """
+
+
+def run_python_json(code: str, *args, cwd=None, timeout: float = 300) -> dict:
+    """Run ``code`` in a fresh interpreter (libsumo: one simulation per process) with ``args``;
+    assert it succeeded and return the JSON of its last line of output."""
+    proc = subprocess.run(
+        [sys.executable, "-c", code, *map(str, args)],
+        capture_output=True,
+        text=True,
+        cwd=cwd,
+        timeout=timeout,
+    )
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    return json.loads(proc.stdout.strip().splitlines()[-1])
 
 
 def build_net(folder: Path, name: str, nodes_xml: str, edges_xml: str, *options: str) -> Path:

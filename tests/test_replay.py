@@ -1,11 +1,10 @@
 """Record and replay of a run's commands (vc_traci.sumo.replay, the floor of bench-scale), with
 real libsumo: the replay is the same run, and a replay that differs by one command is seen."""
 
-import json
-import subprocess
-import sys
 import textwrap
 from pathlib import Path
+
+from conftest import run_python_json
 
 SCENARIO = Path(__file__).resolve().parents[1] / "sumo_scenarios" / "metro_line"
 
@@ -41,15 +40,7 @@ CHILD = textwrap.dedent(
 
 
 def _child(mode, tmp_path):
-    out = tmp_path / mode
-    proc = subprocess.run(
-        [sys.executable, "-c", CHILD, mode, str(SCENARIO), str(out), str(tmp_path / "c.pkl")],
-        capture_output=True,
-        text=True,
-        timeout=300,
-    )
-    assert proc.returncode == 0, proc.stderr[-2000:]
-    return json.loads(proc.stdout.strip().splitlines()[-1])
+    return run_python_json(CHILD, mode, SCENARIO, tmp_path / mode, tmp_path / "c.pkl")
 
 
 def test_a_replay_of_the_commands_is_the_same_run_and_one_command_less_is_not(tmp_path):

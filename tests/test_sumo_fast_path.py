@@ -5,12 +5,10 @@ identical, on real SUMO. Each run is a child process (libsumo: one simulation pe
 from __future__ import annotations
 
 import filecmp
-import json
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
+from conftest import run_python_json
 
 from vc_traci.control import kernel
 
@@ -33,15 +31,7 @@ SAME = ("wall_s", "realtime_factor", "provenance", "perf")
 
 
 def _run(folder, out, end_s, io, compiled):
-    proc = subprocess.run(
-        [sys.executable, "-c", CHILD, str(folder), str(out), str(end_s), io, str(int(compiled))],
-        capture_output=True,
-        text=True,
-        cwd=ROOT,
-        timeout=300,
-    )
-    assert proc.returncode == 0, proc.stderr[-2000:]
-    return json.loads(proc.stdout.strip().splitlines()[-1])
+    return run_python_json(CHILD, folder, out, end_s, io, int(compiled), cwd=ROOT)
 
 
 def _assert_same(tmp_path, folder, end_s):
@@ -109,15 +99,7 @@ print(json.dumps({"compared": compared, "differ": differ, "computed_steps": comp
 def test_accelerations_from_speeds_are_sumos_bit_for_bit(tmp_path):
     """The getter path computes each vehicle's acceleration as (v - v_before) / dt instead of
     asking SUMO: on metro_line (departures, stops, convoys) it equals getAcceleration exactly."""
-    proc = subprocess.run(
-        [sys.executable, "-c", ACCEL_CHILD, str(ROOT / "sumo_scenarios" / "metro_line")],
-        capture_output=True,
-        text=True,
-        cwd=tmp_path,
-        timeout=300,
-    )
-    assert proc.returncode == 0, proc.stderr[-2000:]
-    r = json.loads(proc.stdout.strip().splitlines()[-1])
+    r = run_python_json(ACCEL_CHILD, ROOT / "sumo_scenarios" / "metro_line", cwd=tmp_path)
     assert r["computed_steps"] > 8000 and r["compared"] > 50000
     assert r["differ"] == 0
 
@@ -140,13 +122,9 @@ def test_signal_states_by_arrays_and_by_loop_give_the_same_run(tmp_path):
     array lookups for many (FEW_PAIRS); forced either way, metro_line's run is the same."""
     summaries = {}
     for few in (0, 10**9):
-        proc = subprocess.run(
-            [sys.executable, "-c", PAIRS_CHILD, str(ROOT / "sumo_scenarios" / "metro_line"),
-             str(tmp_path / str(few)), str(few)],
-            capture_output=True, text=True, cwd=ROOT, timeout=300,
-        )  # fmt: skip
-        assert proc.returncode == 0, proc.stderr[-2000:]
-        summaries[few] = json.loads(proc.stdout.strip().splitlines()[-1])
+        summaries[few] = run_python_json(
+            PAIRS_CHILD, ROOT / "sumo_scenarios" / "metro_line", tmp_path / str(few), few, cwd=ROOT
+        )
     for name in TABLES:
         assert filecmp.cmp(tmp_path / "0" / name, tmp_path / str(10**9) / name, shallow=False)
     assert summaries[0]["min_rbd_margin_m"] == summaries[10**9]["min_rbd_margin_m"]

@@ -2,12 +2,9 @@
 behind it. The RBD only knows the predecessor, so what keeps the follower off the train in
 between is the movement authority's bound from SUMO's leader (issue 12's leader handling)."""
 
-import json
-import subprocess
-import sys
 from pathlib import Path
 
-from conftest import build_net
+from conftest import build_net, run_python_json
 
 ROOT = Path(__file__).resolve().parents[1]
 VTYPE = """<vType id="metro" vClass="subway" length="100" minGap="10" maxSpeed="22.22"
@@ -62,15 +59,7 @@ def _line_with_a_train_between(tmp_path: Path) -> Path:
 def test_the_follower_stops_behind_a_train_that_is_not_its_predecessor(tmp_path):
     folder = _line_with_a_train_between(tmp_path)
     out = tmp_path / "out"
-    proc = subprocess.run(
-        [sys.executable, "-c", CHILD, str(folder), str(out)],
-        capture_output=True,
-        text=True,
-        cwd=ROOT,
-        timeout=120,
-    )
-    assert proc.returncode == 0, proc.stderr[-2000:]
-    s = json.loads(proc.stdout.strip().splitlines()[-1])
+    s = run_python_json(CHILD, folder, out, cwd=ROOT, timeout=120)
     assert s["collisions"] == 0
     from vc_traci.outputs import read_table
 
