@@ -5,6 +5,7 @@ identical, on real SUMO. Each run is a child process (libsumo: one simulation pe
 from __future__ import annotations
 
 import filecmp
+import sys
 from pathlib import Path
 
 import pytest
