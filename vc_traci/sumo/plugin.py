@@ -1218,10 +1218,16 @@ class VirtualCouplingListener(StepListener):
             )
         self.rows_version += 1
         self.rows_change = (keep, len(new))
-        # Last step's speeds in the new rows (NaN for the vehicles that came): accel_of.
-        last = self.speed if keep is None or len(self.speed) != len(keep) else self.speed[keep]
-        if len(last) + len(new) == len(self.ids):
-            self._speed_before = np.concatenate([last, np.full(len(new), np.nan)])
+        # Last step's speeds in the new rows (NaN for the vehicles that came, and for all if
+        # the last read does not match the rows it had): accel_of.
+        kept = len(self.ids) - len(new)
+        if keep is None and len(self.speed) == kept:
+            last = self.speed
+        elif keep is not None and len(self.speed) == len(keep):
+            last = self.speed[keep]
+        else:
+            last = np.full(kept, np.nan)
+        self._speed_before = np.concatenate([last, np.full(len(new), np.nan)])
         self._rebuild_arrays()
         self.membership_events += 1
         self.membership_wall_s += time.perf_counter() - t0
