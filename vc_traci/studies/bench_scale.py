@@ -34,6 +34,7 @@ had the cores and the run's times are too long. The table shows the lowest share
 
 from __future__ import annotations
 
+import contextlib
 import json
 import statistics
 import sys
@@ -191,28 +192,36 @@ def _child(variant: str, scenario: str, out: str, sim_s: str, commands: str) -> 
     }
 
 
-def _bare(scenario, out: Path) -> dict:
-    """SUMO's own loop over the scenario, with vc_traci's SUMO options (outputs, teleports)."""
+@contextlib.contextmanager
+def _sumo(scenario, out: Path):
+    """SUMO started on the scenario with vc_traci's SUMO options (outputs in ``out/sumo``,
+    teleports off), its console silenced; closed on exit."""
     from ..sumo import connection, runner
 
     sumo_dir = out / "sumo"
     sumo_dir.mkdir(parents=True, exist_ok=True)
-    end = scenario.end_s
     with connection.console_silenced():
         api = connection.start(runner.sumo_args(scenario, sumo_dir, SUMO_EXTRA))
         try:
-            count = 0
-            steps = 0
-            wall0, cpu0 = time.perf_counter(), time.process_time()
-            while api.simulation.getTime() < end - 1e-9:
-                api.simulationStep()
-                count += api.vehicle.getIDCount()
-                steps += 1
-            wall_s = time.perf_counter() - wall0
-            cpu_s = time.process_time() - cpu0
-            sim_s = api.simulation.getTime()
+            yield api
         finally:
             api.close()
+
+
+def _bare(scenario, out: Path) -> dict:
+    """SUMO's own loop over the scenario, with vc_traci's SUMO options (outputs, teleports)."""
+    end = scenario.end_s
+    with _sumo(scenario, out) as api:
+        count = 0
+        steps = 0
+        wall0, cpu0 = time.perf_counter(), time.process_time()
+        while api.simulation.getTime() < end - 1e-9:
+            api.simulationStep()
+            count += api.vehicle.getIDCount()
+            steps += 1
+        wall_s = time.perf_counter() - wall0
+        cpu_s = time.process_time() - cpu0
+        sim_s = api.simulation.getTime()
     return {
         "wall_s": wall_s,
         "sim_s": sim_s,
@@ -241,17 +250,11 @@ def _floor(scenario, out: Path, commands: Path, read_states: bool) -> dict:
     speed and odometer)."""
     import pickle
 
-    from ..sumo import connection, replay, runner
+    from ..sumo import replay
 
     log = pickle.loads(commands.read_bytes())
-    sumo_dir = out / "sumo"
-    sumo_dir.mkdir(parents=True, exist_ok=True)
-    with connection.console_silenced():
-        api = connection.start(runner.sumo_args(scenario, sumo_dir, SUMO_EXTRA))
-        try:
-            r = replay.replay(api, log, scenario.end_s, read_states)
-        finally:
-            api.close()
+    with _sumo(scenario, out) as api:
+        r = replay.replay(api, log, scenario.end_s, read_states)
     r["cpu_share"] = r.pop("cpu_s") / r["wall_s"] if r["wall_s"] > 0 else None
     return r
 

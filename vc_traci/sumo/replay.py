@@ -18,6 +18,8 @@ import time
 
 import numpy as np
 
+from .vehicle_io import direct
+
 # Every call by which the listener changes a vehicle in SUMO (vehicle domain).
 COMMANDS = ("setSpeed", "setSpeedMode", "replaceStop", "setRoute", "setBusStop", "setColor")
 
@@ -84,11 +86,8 @@ def replay(api, log: CommandLog, end_s: float, read_states: bool = False) -> dic
     them must know, by the cheapest libsumo getters). Returns ``wall_s`` and ``cpu_s`` of the
     loop, ``sim_s`` and the end's :func:`odometer_sum` (``odometer_sum_m``)."""
     send = {name: getattr(api.vehicle, name) for name in COMMANDS}
-    raw = getattr(api, "_libsumo", None)
-    if raw is not None and hasattr(raw, "vehicle_setSpeed"):
-        send["setSpeed"] = raw.vehicle_setSpeed
-    speed = getattr(raw, "vehicle_getSpeed", api.vehicle.getSpeed)
-    odometer = getattr(raw, "vehicle_getDistance", api.vehicle.getDistance)
+    send["setSpeed"] = direct(api, "vehicle", "setSpeed")  # as the listener's reader sends it
+    speed, odometer = direct(api, "vehicle", "getSpeed"), direct(api, "vehicle", "getDistance")
     ids = api.vehicle.getIDList
     by_step, step_s = log.by_step, log.dt_s
     sim = api.simulation

@@ -15,6 +15,7 @@ two steps' speeds (a vehicle that just came). Edge and lane position are read on
 
 from __future__ import annotations
 
+from functools import partial
 from itertools import repeat
 
 import numpy as np
@@ -28,21 +29,26 @@ def is_libsumo(api) -> bool:
     return getattr(api, "__name__", "").split(".")[0] == "libsumo"
 
 
+def direct(api, domain: str, name: str):
+    """``api.<domain>.<name>``, as libsumo's compiled function where there is one.
+
+    libsumo's Python wrappers (``vehicle.getSpeed`` ...) only forward to the compiled
+    functions of ``libsumo._libsumo``; calling those directly saves a Python call per value
+    (~0.1 us, at 4-6 values per vehicle-step). traci has none: its own function is returned."""
+    raw = getattr(api, "_libsumo", None)
+    fn = getattr(raw, f"{domain}_{name}", None) if raw is not None else None
+    return fn if fn is not None else getattr(getattr(api, domain), name)
+
+
 class GetterReader:
     """libsumo: one getter per value needed, no subscriptions."""
 
     subscribes = False
 
     def __init__(self, api):
-        # libsumo's Python wrappers (``vehicle.getSpeed`` ...) only forward to the compiled
-        # functions of ``libsumo._libsumo``; calling those directly saves a Python call per
-        # value (~0.1 us, at 4-6 values per vehicle-step). The raw getLeader returns ("", -1)
-        # instead of None without a leader; the listener treats both as "no leader".
-        raw = getattr(api, "_libsumo", None)
-
-        def get(domain: str, name: str):
-            fn = getattr(raw, f"{domain}_{name}", None) if raw is not None else None
-            return fn if fn is not None else getattr(getattr(api, domain), name)
+        # (The compiled getLeader returns ("", -1) instead of None without a leader; the
+        # listener treats both as "no leader".)
+        get = partial(direct, api)
 
         self._speed, self._distance = get("vehicle", "getSpeed"), get("vehicle", "getDistance")
         self._accel = get("vehicle", "getAcceleration")
