@@ -1,7 +1,11 @@
+import ctypes
 import json
+import os
 import shutil
+import signal
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -56,6 +60,43 @@ def run_python_json(code: str, *args, cwd=None, timeout: float = 300) -> dict:
     )
     assert proc.returncode == 0, proc.stderr[-2000:]
     return json.loads(proc.stdout.strip().splitlines()[-1])
+
+
+PR_SET_CHILD_SUBREAPER = 36  # linux/prctl.h
+
+
+def _adopt_orphans(on: bool) -> None:
+    """This process as the subreaper of its descendants: an orphan becomes its child."""
+    libc = ctypes.CDLL(None, use_errno=True)
+    assert libc.prctl(PR_SET_CHILD_SUBREAPER, int(on), 0, 0, 0) == 0, ctypes.get_errno()
+
+
+def orphan_exit_code(child, kill_parent, hang_guard_s: float = 120.0) -> int:
+    """Freeze the run child ``child`` (a psutil.Process; SIGSTOP: it cannot finish its run now,
+    however fast or slow the machine), call ``kill_parent()`` (its parent must die), let the
+    child go on once it is orphaned, and return its exit code (negative: killed by a signal).
+    This process adopts the orphan (a subreaper) to read that code. A run child that ends
+    itself because its parent died exits with ``isolation.EXIT_PARENT_GONE``; one that ignored
+    its parent's death would run to its end (0). ``hang_guard_s`` bounds every wait only so
+    that a child that never ends fails the test instead of hanging the suite."""
+    old_parent = child.ppid()
+    child.send_signal(signal.SIGSTOP)
+    _adopt_orphans(True)
+    try:
+        kill_parent()
+        deadline = time.monotonic() + hang_guard_s
+        while child.ppid() == old_parent and time.monotonic() < deadline:
+            time.sleep(0.01)
+        child.send_signal(signal.SIGCONT)
+        while time.monotonic() < deadline:
+            done, status = os.waitpid(child.pid, os.WNOHANG)
+            if done:
+                return os.waitstatus_to_exitcode(status)
+            time.sleep(0.05)
+        child.kill()
+        raise AssertionError(f"the orphaned run child {child.pid} did not end")
+    finally:
+        _adopt_orphans(False)
 
 
 def build_net(folder: Path, name: str, nodes_xml: str, edges_xml: str, *options: str) -> Path:

@@ -104,6 +104,9 @@ def test_a_killed_compare_leaves_no_run_child_behind(tmp_path):
     import time
 
     import psutil
+    from conftest import orphan_exit_code
+
+    from vc_traci.studies.isolation import EXIT_PARENT_GONE
 
     folder = write_saturated_scenario(
         load_scenario(METRO), tmp_path / "scenario", "fixed_block", 40, duration_s=20000.0
@@ -114,27 +117,18 @@ def test_a_killed_compare_leaves_no_run_child_behind(tmp_path):
     )
     parent = subprocess.Popen([sys.executable, "-c", code, str(folder), str(tmp_path / "run")])
     try:
-        deadline = time.monotonic() + 20
+        deadline = time.monotonic() + 300  # a hang guard, not a measurement
         children = []
-        while not children and time.monotonic() < deadline:
+        while not children and time.monotonic() < deadline and parent.poll() is None:
             children = psutil.Process(parent.pid).children()
-            time.sleep(0.1)
+            time.sleep(0.05)
         assert children, "no run child started"
-        child = children[0]
-        time.sleep(1.5)  # the child is simulating
-        os.kill(parent.pid, signal.SIGKILL)
-        parent.wait()
-        t_kill = time.monotonic()
-        while time.monotonic() - t_kill < 10:
-            try:
-                if child.status() == psutil.STATUS_ZOMBIE:
-                    break
-            except psutil.NoSuchProcess:
-                break
-            time.sleep(0.1)
-        else:
-            child.kill()
-            raise AssertionError("the run child outlived its killed parent by 10 s")
+
+        def kill_parent():
+            os.kill(parent.pid, signal.SIGKILL)
+            parent.wait()
+
+        assert orphan_exit_code(children[0], kill_parent) == EXIT_PARENT_GONE
     finally:
         if parent.poll() is None:
             parent.kill()

@@ -73,12 +73,35 @@ def test_no_vc_baseline_leaves_every_train_to_sumo(metro_copy, tmp_path, capsys)
     out = tmp_path / "base"
     assert main(["run", str(metro_copy), "--out", str(out), "--no-vc", "--no-progress"]) == 0
     summary = json.loads((out / "summary.json").read_text())
-    assert summary["mode"] == "sumo_rail" and summary["followers"] == 0
+    # One name per mode, compare's: SUMO alone on this line's signals is fixed block.
+    assert summary["mode"] == summary["signalling"] == "fixed_block"
+    assert summary["followers"] == 0
     assert summary["collisions"] == 0 and summary["infeasible_steps"] == 0
+    printed = capsys.readouterr().out
+    assert "mode fixed_block: SUMO drives every train (no followers), collisions 0" in printed
+    assert "None" not in printed and " - " not in printed, printed
     hw = read_table(out, "headways")
     # Fixed block: followers of one convoy are a block apart, far more than under VC.
     s02 = hw[hw.station == "S02"]
     assert s02.headway_s.min() > 30.0
+
+
+def test_mode_names_the_block_system_sumo_runs(metro_copy, tmp_path, capsys):
+    """--no-vc under SUMO's moving block is "moving_block" (compare's name); a VC run names the
+    block system between its convoys; the console has a number or "none" everywhere."""
+    shorten(metro_copy, 150.0)
+    moving = ["--sumo-args", "--railsignal-moving-block true", "--no-progress", "--no-plots"]
+    out = tmp_path / "mb"
+    assert main(["run", str(metro_copy), "--out", str(out), "--no-vc", *moving]) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["mode"] == summary["signalling"] == "moving_block"
+    out = tmp_path / "vc"
+    assert main(["run", str(metro_copy), "--out", str(out), *moving]) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    assert (summary["mode"], summary["signalling"]) == ("virtual_coupling", "moving_block")
+    printed = capsys.readouterr().out
+    assert "mode virtual_coupling over moving_block: followers 24, min RBD margin " in printed
+    assert "None" not in printed and " - " not in printed, printed
 
 
 def test_heterogeneous_convoy_in_sumo(metro_copy, tmp_path):

@@ -14,7 +14,9 @@ import psutil
 import pytest
 from dask.distributed import Client, LocalCluster
 
-from vc_traci.studies import sweep
+from vc_traci.studies import isolation, sweep
+
+from conftest import orphan_exit_code
 
 SPEC = """scenario = "{scenario}"
 duration_s = 900.0
@@ -27,10 +29,9 @@ convoy_size = [1, 2, 3]
 """
 
 
-def young_long_run(pid: int, max_age_s: float = 0.5) -> psutil.Process | None:
-    """A run child (python -m vc_traci.studies.sweep) of worker ``pid`` that started less than
-    ``max_age_s`` ago on the grid's longest point (VC, convoys of 3: about 3 s at 900 s of
-    simulated time, ~1 s for the block modes), or None."""
+def longest_run_child(pid: int) -> psutil.Process | None:
+    """The run child (python -m vc_traci.studies.sweep) of worker ``pid`` on the grid's longest
+    point (VC, convoys of 3), found by what it runs, not by its age; or None."""
     try:
         kids = psutil.Process(pid).children()
     except psutil.NoSuchProcess:
@@ -38,7 +39,7 @@ def young_long_run(pid: int, max_age_s: float = 0.5) -> psutil.Process | None:
     for k in kids:
         try:
             cmd = k.cmdline()
-            if "vc_traci.studies.sweep" not in cmd or time.time() - k.create_time() > max_age_s:
+            if "vc_traci.studies.sweep" not in cmd or not running(k):
                 continue
             point = json.loads(cmd[-2])
         except (psutil.NoSuchProcess, IndexError, ValueError):
@@ -91,31 +92,29 @@ def test_dask_sweep_survives_a_killed_worker(tmp_path, metro_copy, allowed_failu
 
         thread = threading.Thread(target=target)
         thread.start()
-        # Wait for a finished row and the longest run just started, then kill its worker.
+        # Wait for the longest run to start; freeze it, kill its worker, let it go on: with its
+        # parent gone it must end itself (exit code 3) instead of running to its end (0).
         pids = client.run(os.getpid)
         victim = child = None
-        deadline = time.monotonic() + 60
+        deadline = time.monotonic() + 300  # a hang guard, not a measurement
         while time.monotonic() < deadline and thread.is_alive():
-            if sweep.read_results(csv_path):
-                young = {pid: young_long_run(pid) for pid in pids.values()}
-                young = {pid: k for pid, k in young.items() if k is not None}
-                if young:
-                    victim, child = next(iter(young.items()))
-                    break
+            found = {pid: longest_run_child(pid) for pid in pids.values()}
+            found = {pid: k for pid, k in found.items() if k is not None}
+            if found:
+                victim, child = next(iter(found.items()))
+                try:
+                    work_dir = Path(child.cmdline()[-1])
+                except psutil.NoSuchProcess:  # it ended between the look and now
+                    victim = child = None
+                    continue
+                break
             time.sleep(0.02)
-        assert victim is not None, "the longest run was not seen starting after the first row"
-        work_dir = Path(child.cmdline()[-1])
+        assert victim is not None, "the longest run was not seen running"
         rows_at_kill = len(sweep.read_results(csv_path))
-        os.kill(victim, signal.SIGKILL)
-        t_kill = time.monotonic()
-        # The run child ends itself (its parent is gone) long before its run could finish (> 2 s
-        # from here), and removes its work folder, which the dead worker cannot remove.
-        while running(child) and time.monotonic() - t_kill < 10:
-            time.sleep(0.02)
-        orphan_s = time.monotonic() - t_kill
-        assert orphan_s < 1.5, f"orphan run child lived {orphan_s:.1f} s"
+        code = orphan_exit_code(child, lambda: os.kill(victim, signal.SIGKILL))
+        assert code == isolation.EXIT_PARENT_GONE, f"the orphaned run child exited with {code}"
         assert not work_dir.exists(), "a killed run left its work folder"
-        thread.join(timeout=120)
+        thread.join(timeout=600)  # a hang guard
         assert not thread.is_alive(), "sweep did not finish"
     if errors:
         raise errors[0]
@@ -130,7 +129,7 @@ def test_dask_sweep_survives_a_killed_worker(tmp_path, metro_copy, allowed_failu
         assert float(row["trains_per_h"]) > 0
     print(
         f"\n[{allowed_failures=}] {elapsed:.1f} s; {rows_at_kill} row(s) when worker pid "
-        f"{victim} was killed; its run child ended {orphan_s:.2f} s later; resubmitted: "
+        f"{victim} was killed; its run child ended itself (exit {code}); resubmitted: "
         f"{result['resubmitted']}; rows: {len(rows)}"
     )
     # A second call skips everything: nothing is lost or doubled on resume either.

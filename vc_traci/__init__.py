@@ -10,13 +10,13 @@ Layers, top to bottom (imports only run downward; ``tests/test_layers.py`` check
 - :mod:`vc_traci.control` -- the control math, pure numpy (train, spacing, channel, reference,
   barriers, QP, controller, follower step).
 
-The public API: ``load_scenario``, ``run_scenario`` and ``VirtualCouplingListener`` (imported on
-first use, so ``import vc_traci`` loads no SUMO).
+The public API: ``load_scenario``, ``run_scenario``, ``VirtualCouplingListener`` and
+``read_table`` (imported on first use, so ``import vc_traci`` loads no SUMO).
 """
 
 from ._version import __version__
 
-__all__ = ["VirtualCouplingListener", "load_scenario", "run_scenario", "__version__"]
+__all__ = ["VirtualCouplingListener", "load_scenario", "read_table", "run_scenario", "__version__"]
 
 
 def __getattr__(name: str):
@@ -28,6 +28,10 @@ def __getattr__(name: str):
         from .sumo.runner import run_scenario
 
         return run_scenario
+    if name == "read_table":
+        from .outputs import read_table
+
+        return read_table
     if name == "VirtualCouplingListener":
         from .sumo.plugin import VirtualCouplingListener
 

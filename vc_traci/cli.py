@@ -457,7 +457,7 @@ def build_parser() -> argparse.ArgumentParser:
         help="signalling between VC convoys (fixed_block: the line's blocks)",
     )
     p.add_argument("--workers", type=_number(int, 1, 256), default=2, help="runs in parallel")
-    p.add_argument("--no-progress", action="store_true")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(func=_cmd_compare)
 
     p = sub.add_parser("sweep", help="capacity study over a parameter grid, resumable")
@@ -465,7 +465,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", required=True, help="output folder (results.csv, figures)")
     p.add_argument("--workers", type=_number(int, 1, 1024), default=1, help="local parallel runs")
     p.add_argument("--scheduler", help="Dask scheduler address (pip install 'vc_traci[dask]')")
-    p.add_argument("--no-progress", action="store_true")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(func=_cmd_sweep)
 
     p = sub.add_parser("safety-table", help="true RBD margin per formulation and step length")
@@ -474,11 +474,17 @@ def build_parser() -> argparse.ArgumentParser:
         "--scenario", type=_scenario_path, default="metro_line", help="SUMO scenario rows"
     )
     p.add_argument("--no-sumo", action="store_true", help="only the standalone rows")
-    p.add_argument("--no-progress", action="store_true")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(func=_cmd_safety)
 
     p = sub.add_parser("bench-run", help="wall time of a VC run vs --no-vc, alternating, as ratio")
-    p.add_argument("scenario", nargs="?", type=_scenario_path, default="metro_line")
+    p.add_argument(
+        "scenario",
+        nargs="?",
+        type=_scenario_path,
+        default="metro_line",
+        help="scenario folder, or a shipped scenario's name",
+    )
     p.add_argument("--repeats", type=_number(int, 1, 1000), default=3, help="pairs of runs")
     p.add_argument(
         "--end",
@@ -542,6 +548,41 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.set_defaults(func=_cmd_bench)
     return parser
+
+
+def _md(text: str) -> str:
+    """Text for a markdown table cell."""
+    return " ".join(text.split()).replace("|", "\\|")
+
+
+def reference_markdown() -> str:
+    """Every command with its options, their defaults and help, as markdown: the reference in
+    docs/cli.md (``tools/update_docs.py`` writes it there; a test keeps it equal)."""
+    parser = build_parser()
+    sub = next(a for a in parser._actions if a.dest == "command")
+    helps = {c.dest: c.help for c in sub._choices_actions}
+    out = []
+    for name, p in sub.choices.items():
+        formatter = p._get_formatter()
+        usage = " ".join(p.format_usage().split()).removeprefix("usage: ")
+        out += [f"### `{name}`", "", f"{helps[name][0].upper()}{helps[name][1:]}.", ""]
+        out += ["```", usage, "```", ""]
+        rows = []
+        for action in p._actions:
+            if action.dest == "help":
+                continue
+            if action.option_strings:
+                arg = ", ".join(action.option_strings)
+                if action.nargs != 0:
+                    metavar = formatter._get_default_metavar_for_optional(action)
+                    arg += " " + formatter._format_args(action, metavar)
+            else:
+                arg = action.metavar or action.dest.upper()
+            text = formatter._expand_help(action) if action.help else ""
+            rows.append(f"| `{_md(arg)}` | {_md(text)} |")
+        if rows:
+            out += ["| argument | meaning |", "|---|---|", *rows, ""]
+    return "\n".join(out)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -887,8 +887,9 @@ def find_scenario(path: str | Path) -> Path:
 
 def load_scenario(path: str | Path) -> Scenario:
     """Load and validate a scenario: its folder, its vc.toml, or its .sumocfg (the vc.toml
-    beside it is read, and that sumocfg is used)."""
-    path = Path(path)
+    beside it is read, and that sumocfg is used); a scenario shipped with vc_traci also by its
+    name (``metro_line``) from any directory (:func:`find_scenario`)."""
+    path = find_scenario(path)
     given_sumocfg = None
     if path.is_dir():
         config_file = path / CONFIG_NAME

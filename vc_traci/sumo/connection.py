@@ -77,6 +77,20 @@ def start(args: list[str], gui: bool = False):
     return api
 
 
+def signalling(api, args: list[str]) -> str:
+    """The block system SUMO runs between trains it drives: ``moving_block`` when it runs with
+    ``--railsignal-moving-block`` (on its command line or in the sumocfg), else
+    ``fixed_block``. The same names as ``compare``'s modes."""
+    try:
+        moving = api.simulation.getOption("railsignal-moving-block") == "true"
+    except (AttributeError, *sumo_errors(api)):  # an older SUMO without getOption
+        given = [
+            b for a, b in zip(args, args[1:], strict=False) if a == "--railsignal-moving-block"
+        ]
+        moving = bool(given) and given[-1].lower() in ("true", "1", "on", "yes", "x")
+    return "moving_block" if moving else "fixed_block"
+
+
 def failure(api, args: list[str], err: BaseException, what: str) -> SumoError:
     """The error of a SUMO that failed (``api`` is closed), with SUMO's own reason when its
     error log has one, e.g. "Invalid vehicle id 'a b'. Contains invalid characters." beside

@@ -112,9 +112,19 @@ def count_collisions(path: Path) -> int:
 
 
 class RunResult:
+    """A finished run: ``out_dir`` (its folder), ``summary`` (summary.json as a dict),
+    ``figures`` (the paths of the figures drawn) and :meth:`table` (its tables as DataFrames)."""
+
     def __init__(self, out_dir: Path, summary: dict, recorder: RunRecorder, figures=()):
         self.out_dir, self.summary, self.recorder = out_dir, summary, recorder
         self.figures = list(figures)
+
+    def table(self, name: str, columns: list[str] | None = None):
+        """The run's table ``name`` (``trajectory``, ``stations``, ``headways``, ``passes`` or
+        ``couplings``) as a pandas DataFrame (:func:`vc_traci.outputs.read_table`)."""
+        from ..outputs import read_table
+
+        return read_table(self.out_dir, name, columns)
 
     @property
     def deadlock_message(self) -> str | None:
@@ -314,6 +324,7 @@ class _Simulated(NamedTuple):
     ended: str
     sim_s: float
     wall_s: float
+    signalling: str  # the block system SUMO runs: fixed_block or moving_block
 
 
 def _simulate(scenario, out_dir, args, vc, gui, progress, stop, tidy, convoy_of, fmt, options=None):
@@ -322,6 +333,7 @@ def _simulate(scenario, out_dir, args, vc, gui, progress, stop, tidy, convoy_of,
     stream = ended = None
     with connection.console_silenced(not gui) as console:
         api = connection.start(args, gui)
+        signalling = connection.signalling(api, args)
         # Compiled kernels are loaded (or, on a fresh install, compiled) before the clock
         # starts: the run's wall time is the simulation's.
         from ..control import kernel
@@ -401,14 +413,14 @@ def _simulate(scenario, out_dir, args, vc, gui, progress, stop, tidy, convoy_of,
             except connection.sumo_errors(api):
                 pass
     wall_s = time.perf_counter() - wall0
-    return _Simulated(listener, recorder, stream, watch, ended, sim_s, wall_s)
+    return _Simulated(listener, recorder, stream, watch, ended, sim_s, wall_s, signalling)
 
 
 def _finish(
     scenario, out_dir, vc, plots, command_line, warmup_s, tidy, sim: _Simulated
 ) -> RunResult:
     """The final outputs of a run that ended (no vehicles left, end time or deadlock)."""
-    listener, recorder, stream, watch, ended, sim_s, wall_s = sim
+    listener, recorder, stream, watch, ended, sim_s, wall_s, signalling = sim
     sumo_dir = out_dir / "sumo"
     warnings, emergency_warnings = count_warnings(sumo_dir / "sumo.log")
     convoy_of = scenario.convoy_of
@@ -430,7 +442,9 @@ def _finish(
     for st in stations:
         st["position_m"] = positions.get(st["station"])
     summary = {
-        "mode": "virtual_coupling" if vc else "sumo_rail",
+        # compare's names: the mode, and the block system between trains (VC: between convoys).
+        "mode": "virtual_coupling" if vc else signalling,
+        "signalling": signalling,
         "scenario": str(scenario.folder),
         "stations": stations,
         "warmup_s": warmup_s,
@@ -519,13 +533,16 @@ def _progress(total, enabled: bool, stream=None):
 
 
 def format_summary(summary: dict) -> str:
+    """The run's console report: the station table, the bottleneck and one line of safety and
+    cost figures. A value that does not exist (no rate from one pass, no headway within a
+    convoy of one) reads "none"."""
     lines = [
         f"{'station':8} {'trains/h':>9} {'convoys/h':>10} {'passes':>7} {'window s':>9} "
         f"{'hw within s':>12} {'hw between s':>13} {'hw convoy s':>12}"
     ]
 
     def f(x, w, p=1):
-        return f"{x:{w}.{p}f}" if x is not None else f"{'-':>{w}}"
+        return f"{x:{w}.{p}f}" if x is not None else f"{'none':>{w}}"
 
     for s in summary["stations"]:
         flag = "" if s["reliable"] else "  (few passes)"
@@ -544,16 +561,26 @@ def format_summary(summary: dict) -> str:
             f"{cap['window_s']:.0f} s after a {summary['warmup_s']:.0f} s warm-up; rates count "
             "whole convoy cycles)"
         )
-    m = summary["min_rbd_margin_m"]
-    m = None if m is None else round(m, 3) + 0.0  # no "-0.000 m" for a rounding of -2e-13
+    else:
+        lines.append("bottleneck: none (no station has a rate from enough passes)")
+    mode, signalling = summary["mode"], summary.get("signalling")
+    if mode == "virtual_coupling":
+        m = summary["min_rbd_margin_m"]
+        m = "none" if m is None else f"{round(m, 3) + 0.0:.3f} m"  # no "-0.000 m" for -2e-13
+        safety = (
+            f"mode virtual_coupling over {signalling}: followers {summary['followers']}, "
+            f"min RBD margin {m}, collisions {summary['collisions']} (follower overlaps "
+            f"{summary['true_gap_overlaps']}), infeasible steps {summary['infeasible_steps']}, "
+            f"follower steps braking beyond SB {summary['follower_eb_steps']}"
+        )
+    else:
+        safety = (
+            f"mode {mode}: SUMO drives every train (no followers), "
+            f"collisions {summary['collisions']}"
+        )
     lines.append(
-        f"mode {summary['mode']}: followers {summary['followers']}, min RBD margin "
-        f"{'-' if m is None else f'{m:.3f} m'}, collisions {summary['collisions']} "
-        f"(follower overlaps {summary['true_gap_overlaps']}), infeasible "
-        f"steps {summary['infeasible_steps']}, follower steps braking beyond SB "
-        f"{summary['follower_eb_steps'] if summary['follower_eb_steps'] is not None else '-'}, "
-        f"SUMO emergency-braking warnings {summary['sumo_emergency_braking_warnings']}, "
-        f"{summary['sim_s']:.0f} sim s in "
-        f"{summary['wall_s']:.1f} s wall ({summary['realtime_factor']:.0f}x real time)"
+        f"{safety}, SUMO emergency-braking warnings {summary['sumo_emergency_braking_warnings']}"
+        f", {summary['sim_s']:.0f} sim s in {summary['wall_s']:.1f} s wall"
+        + (f" ({rt:.0f}x real time)" if (rt := summary["realtime_factor"]) is not None else "")
     )
     return "\n".join(lines)
