@@ -12,11 +12,10 @@ from pathlib import Path
 import dask
 import psutil
 import pytest
+from conftest import orphan_exit_code
 from dask.distributed import Client, LocalCluster
 
 from vc_traci.studies import isolation, sweep
-
-from conftest import orphan_exit_code
 
 SPEC = """scenario = "{scenario}"
 duration_s = 900.0
