@@ -21,7 +21,7 @@ LAYERS = {
     "outputs": 1,
     "control": 1,
     "checks": 2,
-    "config_schema": 2,  # the vc.toml schema: data the loader and the README reference share
+    "config_schema": 2,  # the vc.toml schema: data the loader and the docs' reference share
     "config": 3,
     "scaffold": 3.5,  # config layer, above the loader it calls (init writes a vc.toml)
     "standalone": 4,

@@ -194,7 +194,8 @@ def test_overspeed_is_measured_against_the_track_limit(run):
 
 
 def test_infeasible_steps_are_counted(run):
-    # The paper's formulation (the default) has infeasible steps near standstill (README, 10).
+    # The paper's formulation (the default) has infeasible steps near standstill
+    # (docs/model.md, note 10).
     assert run["infeasible"] > 0
     assert run["vc"].infeasible_steps == run["infeasible"]
 

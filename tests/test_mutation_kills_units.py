@@ -51,7 +51,7 @@ def test_worst_case_predecessor_hand_values():
 
 
 def discrete_bounds_by_hand(p, v, pp_now, vp_now):
-    """The next-step bounds, derived from the README: v_p' = v_p - EB dt, p_p' = p_p + v_p' dt;
+    """The next-step bounds, derived in docs/safety.md: v_p' = v_p - EB dt, p_p' = p_p + v_p' dt;
     b1' - m(v') = 0 at the largest v' and b2' = 0 at the largest v'."""
     vp_next = vp_now - EB * DT
     free = pp_now + vp_next * DT - p - L

@@ -22,7 +22,7 @@ def test_nominal_converges_to_d0_with_small_deviation(nominal):
         assert abs(f["final_gap"] - 10.0) <= 0.5
         assert f["max_margin"] <= 15.0
         assert f["infeasible_steps"] == 0
-        # Literal discretisation of the continuous-time HOCBF: a small violation (README).
+        # Literal discretisation of the continuous-time HOCBF: a small violation (docs/safety.md).
         assert -1.0 < f["min_margin"] < 0.0
 
 

@@ -20,7 +20,7 @@ def test_safety_table_standalone_rows(tmp_path, capsys):
     non_paper = table[~table["formulation"].str.contains("paper")]
     assert len(non_paper) == 6 and (non_paper["min_rbd_margin_m"] >= -0.01).all()
     assert (table["collisions"] == 0).all()
-    # The paper's formulation, measured: it does violate the RBD at a step (README).
+    # The paper's formulation, measured: it does violate the RBD at a step (docs/safety.md).
     paper = table[table["formulation"] == "paper"]
     assert (paper["min_rbd_margin_m"] < -0.5).all()
     faults = pd.read_csv(tmp_path / "faults.csv")

@@ -7,7 +7,7 @@ index) and times SUMO's step and the read separately, per variant, on the same s
     python tools/bench_io.py SCENARIO.sumocfg [STEPS]
 
 (e.g. a scenario written by ``vc_traci bench-scale --keep DIR``). The listener uses getters on
-libsumo because they win here (README, Benchmarks).
+libsumo because they win here (docs/benchmarks.md).
 """
 
 from __future__ import annotations

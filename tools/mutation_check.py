@@ -16,7 +16,7 @@ mutant list is out of step with the code).
     python tools/mutation_check.py --json result.json  # also a machine-readable result
 
 Mutants marked ``equivalent="reason"`` cannot change any observable behaviour; they are still
-run and reported, and the README lists them with the reason.
+run and reported, and CONTRIBUTING.md lists them with the reason.
 """
 
 from __future__ import annotations

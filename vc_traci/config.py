@@ -32,7 +32,8 @@ CONFIG_NAME = "vc.toml"
 RAIL_CLASSES = frozenset(
     {"rail", "rail_urban", "rail_electric", "rail_fast", "subway", "tram", "cable_car"}
 )
-# The keys each table accepts: the schema's (config_schema.py, also the README's reference).
+# The keys each table accepts: the schema's (config_schema.py, also the reference in
+# docs/configuration.md).
 _TOP_KEYS = config_schema.names("")
 _CONVOY_KEYS = config_schema.names("convoys")
 _T2T_KEYS = config_schema.names("t2t")

@@ -1,8 +1,8 @@
 """The vc.toml schema: every key of every table, as data.
 
 The single source of (a) the keys the loader (:mod:`vc_traci.config`) accepts in each table and
-(b) the reference in the README (``python -m vc_traci config-reference`` prints it;
-``tests/test_config_reference.py`` checks that the README's copy is the generated text, that
+(b) the reference in docs/configuration.md (``python -m vc_traci config-reference`` prints it;
+``tests/test_config_reference.py`` checks that the docs' copy is the generated text, that
 every field of :class:`ControllerParams` and :class:`TrainParams` has an entry, and that every
 default here is the code's).
 """
@@ -506,7 +506,7 @@ def _limits_cell(k: Key) -> str:
 
 
 def reference_markdown() -> str:
-    """The README's vc.toml reference table (ends with a newline)."""
+    """The vc.toml reference table of docs/configuration.md (ends with a newline)."""
     lines = [
         "| key | type | unit | default | allowed | meaning |",
         "|---|---|---|---|---|---|",

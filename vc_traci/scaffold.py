@@ -263,7 +263,7 @@ def _render(
         f"# vc_traci configuration of {folder.name}, written by `python -m vc_traci init` from",
         f"# {rel} and the files it names ({', '.join(p.name for p in inputs)}).",
         "# Units SI. Every key, its unit, default and limits: `python -m vc_traci",
-        '# config-reference` (also in the README, "Scenario configuration").',
+        "# config-reference` (also in docs/configuration.md).",
         _line(f"sumocfg = {json.dumps(rel)}"),
         _line(
             f"step_length_s = {toml_value(step)}", f"SUMO step and control period [s]; {step_note}"
@@ -284,14 +284,14 @@ def _render(
         unit = f" [{k.unit}]" if k.unit and k.unit != "1" else ""
         doc = k.doc.replace("`", "").replace("\\|", "|")
         if k.name == "formulation":
-            doc = 'RBD kept at every step (README, "Safety"); default "paper": HOCBF (18)/(21)'
+            doc = 'RBD kept at every step (docs/safety.md); default "paper": HOCBF (18)/(21)'
         elif k.choices and not all(c in doc for c in k.choices):
             doc += f" ({' | '.join(k.choices)})"
         out.append(_line(f"{k.name} = {toml_value(value)}", f"{doc}{unit}"))
     out += [
         "",
         "# Train physics per vType in use, derived from the SUMO vType (SB = decel, EB =",
-        '# emergencyDecel: README, "Which SUMO attributes map to SB and EB"). A vType without a',
+        "# emergencyDecel: docs/configuration.md, SB and EB). A vType without a",
         "# [trains.<vType>] table would get [train] (Table I by default); length_m must stay the",
         "# vType's length.",
     ]

@@ -9,7 +9,7 @@ def gap(pred_position_m, follower_position_m, pred_length_m):
     """Follower head to predecessor rear, d_i = p_{i-1} - p_i - L_{i-1}  [m]   (4).
 
     The paper's delay-aware distance d_hat = p_hat_{i-1} - p_i omits L_{i-1}; we keep it (see
-    README), so the same function serves true and received predecessor positions.
+    docs/model.md, note 1), so the same function serves true and received predecessor positions.
     """
     return pred_position_m - follower_position_m - pred_length_m
 

@@ -400,6 +400,6 @@ def ratio_table(table, size: int | None = None) -> str:
         out.append("")
     out.append(
         "trains/h at the bottleneck station in steady state: passes after the warm-up, in whole "
-        "convoy cycles; theory: minimum headway from the model's rules (README)"
+        "convoy cycles; theory: minimum headway from the model's rules (docs/capacity.md)"
     )
     return "\n".join(out)

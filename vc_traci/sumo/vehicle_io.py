@@ -1,7 +1,7 @@
 """How the listener reads SUMO each step: plain getters (libsumo) or subscriptions (traci).
 
-Measured on libsumo 1.28 (``vc_traci bench-scale``, README): a getter costs ~0.16 us, while
-subscribing 7 variables of every vehicle roughly doubles SUMO's own step and
+Measured on libsumo 1.28 (``vc_traci bench-scale``, docs/benchmarks.md): a getter costs
+~0.16 us, while subscribing 7 variables of every vehicle roughly doubles SUMO's own step and
 ``getAllSubscriptionResults`` plus walking its dicts costs 2-5 us per vehicle-step. Through
 traci's socket each getter is a round trip, so there subscriptions win by far. Both readers
 return the same values (SUMO's state after the step); only their cost differs.
