@@ -3,11 +3,11 @@
 Usable in any libsumo/TraCI script, as SUMO's platooning plugin simpla is::
 
     import libsumo as traci                     # or: import traci
-    from vc_traci.config import load_scenario
-    from vc_traci.sumo.plugin import VirtualCouplingListener
+    from vc_traci import VirtualCouplingListener, load_scenario
 
-    traci.start(["sumo", "-c", "metro.sumocfg"])
-    vc = VirtualCouplingListener(traci, load_scenario("sumo_scenarios/metro_line"))
+    scenario = load_scenario("metro_line")      # a shipped scenario, or any folder
+    traci.start(["sumo", "-c", str(scenario.sumocfg), "--time-to-teleport", "-1"])
+    vc = VirtualCouplingListener(traci, scenario)
     traci.addStepListener(vc)
     while traci.simulation.getMinExpectedNumber() > 0:
         traci.simulationStep()                  # vc.step runs after every step
