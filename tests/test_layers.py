@@ -121,3 +121,20 @@ def test_public_api_importable_as_documented():
     from vc_traci.sumo.runner import run_scenario as rs
 
     assert (VirtualCouplingListener, load_scenario, run_scenario) == (vcl, ls, rs)
+
+
+def test_no_class_outgrows_a_reader():
+    """No class in vc_traci/ over 450 lines, and the step listener's module under 700: the
+    listener is composed of parts (fleet, readings, coupling, paths, authority, stop plans)
+    instead of growing with every network feature. ``python tools/code_sizes.py`` prints the
+    sizes."""
+    import importlib.util
+
+    path = PKG.parent / "tools" / "code_sizes.py"
+    spec = importlib.util.spec_from_file_location("code_sizes", path)
+    sizes = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(sizes)
+    largest, name = sizes.sizes(ast.ClassDef)[0]
+    assert largest <= 450, f"{name}: {largest} lines"
+    plugin = (PKG / "sumo" / "plugin.py").read_text(encoding="utf-8").splitlines()
+    assert len(plugin) < 700

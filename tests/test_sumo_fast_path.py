@@ -75,19 +75,19 @@ import json, sys
 import libsumo
 from vc_traci.config import load_scenario
 from vc_traci.sumo.connection import ensure_sumo_home, sumo_binary
-from vc_traci.sumo import plugin
+from vc_traci.sumo import readings
 from vc_traci.sumo.plugin import VirtualCouplingListener
 ensure_sumo_home()
 folder = sys.argv[1]
 libsumo.start([sumo_binary(), "-c", folder + "/metro.sumocfg", "--no-step-log", "true",
                "--time-to-teleport", "-1"])
-plugin.FEW_ROWS = 0  # computed for every vehicle, however few
+readings.FEW_ROWS = 0  # computed for every vehicle, however few
 vc = VirtualCouplingListener(libsumo, load_scenario(folder))
 libsumo.addStepListener(vc)
 compared = differ = computed = 0
 while libsumo.simulation.getTime() < 900:
     libsumo.simulationStep()
-    computed += vc._speed_prev is not None
+    computed += vc.readings.speed_prev is not None
     ours = vc.accel.tolist()
     sumo = [libsumo.vehicle.getAcceleration(v) for v in vc.ids]
     compared += len(sumo)
@@ -108,10 +108,10 @@ def test_accelerations_from_speeds_are_sumos_bit_for_bit(tmp_path):
 PAIRS_CHILD = """
 import dataclasses, json, sys
 from vc_traci.config import load_scenario
-from vc_traci.sumo import plugin
+from vc_traci.sumo import authority
 from vc_traci.sumo.runner import run_scenario
 folder, out, few = sys.argv[1:4]
-plugin.FEW_PAIRS = int(few)
+authority.FEW_PAIRS = int(few)
 s = dataclasses.replace(load_scenario(folder), end_s=1200.0)
 r = run_scenario(s, out, progress=False, round_csv=False, output_format="csv")
 print(json.dumps(r.summary))

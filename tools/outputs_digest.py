@@ -39,7 +39,7 @@ r = run_scenario(s, out, vc=vc == "vc", progress=False, round_csv=False, output_
 print(json.dumps(r.summary))
 """
 TABLES = ("trajectory.csv", "stations.csv", "headways.csv", "passes.csv", "couplings.csv")
-MACHINE = ("wall_s", "realtime_factor", "provenance")
+MACHINE = ("wall_s", "realtime_factor", "provenance", "scenario")  # "scenario": its path
 MACHINE_PERF = ("membership_wall_s", "loop_wall_s")
 
 

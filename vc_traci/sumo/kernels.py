@@ -125,7 +125,7 @@ def warm_up() -> None:
 
 @jit
 def read_checks(speed_mps, odometer_m, route_index, last_route_index, invalid):
-    """One pass over a step's reads (the listener's ``read_state``): bit 0 when any speed or
+    """One pass over a step's reads (``Readings.read``): bit 0 when any speed or
     odometer is SUMO's invalid value (a vehicle in transit; valid values are >= 0), bit 1
     when any route index dropped since the last step (a new route)."""
     flags = 0

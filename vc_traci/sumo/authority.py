@@ -1,0 +1,311 @@
+"""Movement authority: how far each follower may run this step, and the speed limit that
+follows from it.
+
+Besides the RBD barrier to its T2T predecessor, a follower must stop before a red rail signal
+that binds it and behind any train ahead that is not its predecessor (``docs/coupling.md``
+gives the rules and the safety argument). Signal states and SUMO's leaders are read here.
+"""
+
+from __future__ import annotations
+
+import operator
+
+import numpy as np
+
+from ..control import kernel
+from ..control.speed_limits import SpeedProfile
+from .rail_rules import (
+    LEADER_LOOKAHEAD_M,
+    PROCEED_STATES,
+    PROCEEDS,
+    SPEED_CURVE_FRACTION,
+    STOP_LINE_M,
+    SUMO_RAIL_FOLLOW_MARGIN_M,
+)
+
+OPENING_ZONE_M = 1500.0  # before a release the follower opens the gap to SUMO's own following
+FEW_PAIRS = 32  # signal_red_pairs: up to this many pairs, a Python loop (measured faster)
+
+
+class Authority:
+    """Signals, trains ahead, and the speed limit of the step for every follower."""
+
+    def __init__(self, vc):
+        self.vc = vc
+        self._pair_index: dict[tuple[str, int], int] = {}  # (signal, link) -> index, append-only
+        self._sig_pairs: list[tuple[str, int]] = []
+        self._pair_signal = self._pair_link = np.zeros(0, dtype=np.int64)  # per pair
+        self._signal_names: list[str] = []
+        self._subscribed_signals: set[str] = set()
+        # Vehicles whose SUMO leader is read each step: every train ever handed over (a
+        # subscription, once made, keeps reporting; the getters mirror that exactly, and
+        # SUMO's state after a step depends on which leaders were asked for). The followers
+        # come first, in follower order; what was read, and for which followers.
+        self.leader_watch: set[str] = set()
+        self._leader_ids: list[str] = []
+        self._leader_rows: list[int] = []
+        self._leads: list = []
+        self._leads_ids: list[str] = []
+        self._leads_followers: list[str] = []
+        self._leader_of: dict | None = {}
+        self.track_limit = None
+
+    def pair_indices(self, signals) -> list[int]:
+        """The index of each (signal, link) pair of a route's ``signals``; a new signal is
+        watched from now on."""
+        pair_index = self._pair_index
+        for _, t, k in signals:
+            if (t, int(k)) not in pair_index:
+                pair_index[(t, int(k))] = len(self._sig_pairs)
+                self._sig_pairs.append((t, int(k)))
+                if t not in self._subscribed_signals:
+                    self.vc.io.watch_signal(t)
+                    self._subscribed_signals.add(t)
+        return [pair_index[(t, int(k))] for _, t, k in signals]
+
+    def watch_leaders(self, followers: list[str], follower_set: set[str]) -> None:
+        """The vehicles whose leader is read each step: the followers first, then every other
+        train ever handed over."""
+        self._leader_ids = followers + list(self.leader_watch - follower_set)
+        if self.vc.io.subscribes:
+            row_of = self.vc.fleet.row_of
+            self._leader_rows = [row_of[v] for v in self._leader_ids]
+
+    def read_leaders(self) -> None:
+        """SUMO's leader of every watched vehicle, this step. A follower released or coupled
+        later in the step is looked up by name (``leaders``)."""
+        ids = self._leader_ids
+        self._leads = self.vc.io.leaders(ids, self._leader_rows, LEADER_LOOKAHEAD_M) if ids else []
+        self._leads_ids, self._leads_followers, self._leader_of = ids, self.vc.fleet.followers, None
+
+    def on_followers(self, cols: dict, params, dt_s: float) -> None:
+        """The follower table changed: its speed limits and signals, and the braking reach."""
+        self.speed_profile = SpeedProfile(cols["lim_start"], cols["lim_value"])
+        self.sig_coord, self.sig_pair, self.sig_merge = (
+            cols["sig_coord"],
+            cols["sig_pair"],
+            cols["sig_merge"],
+        )
+        self.track_limit = None
+        self._sig_work = None  # candidate / passed masks of the compiled authority, reused
+        # Only signals within the braking reach at maximum speed can bind a step [m].
+        b = self._curve_decel = SPEED_CURVE_FRACTION * params.service_brake
+        v_max = cols["max_speed"]
+        self._signal_reach = v_max * v_max / (2.0 * b) + 2.0 * v_max * dt_s + STOP_LINE_M
+
+    def movement_authority(self, f_pos, f_v, p_pos) -> np.ndarray:
+        """Distance [m] each follower may still run: to the first red signal ahead that its
+        convoy's leader has not passed (a red signal behind the leader only protects the route
+        the convoy holds, except at a merge where another train competes for the junction), and
+        to the rear of the nearest train ahead that is not its predecessor, less d0."""
+        other, coupled, gap = self.leaders()
+        if self.vc.compiled:
+            authority = self._signal_authority_compiled(f_pos, p_pos, coupled)
+        else:
+            authority = self._signal_authority(f_pos, p_pos, coupled)
+        if other.any():
+            d0 = self.vc.scenario.controller.d0_m
+            authority = np.where(other, np.minimum(authority, gap - d0), authority)
+        # (No release point: no follower is in an opening zone.)
+        opening = (
+            coupled & (f_pos >= self.vc.paths.release_at - OPENING_ZONE_M)
+            if self.vc.paths.any_release
+            else None
+        )
+        if opening is not None and opening.any():
+            # About to be released: open the gap to what SUMO's own following keeps.
+            room = gap - SUMO_RAIL_FOLLOW_MARGIN_M - STOP_LINE_M
+            authority = np.where(opening, np.minimum(authority, room), authority)
+        return authority
+
+    def _signal_red(self, candidates: np.ndarray) -> np.ndarray:
+        """Per distinct (signal, link) pair: does it stop a train now? (plus a False pad).
+        Only the pairs of ``candidates`` (a mask over ``sig_pair``) are read; the others are
+        False."""
+        if not self._sig_pairs:
+            return np.zeros(1, dtype=bool)
+        wanted = np.unique(self.sig_pair[candidates])
+        return self.signal_red_pairs(wanted[wanted >= 0])
+
+    def signal_red_pairs(self, wanted: np.ndarray) -> np.ndarray:
+        """:meth:`_signal_red` of the pairs with indices ``wanted``."""
+        n = len(self._sig_pairs)
+        red = np.zeros(n + 1, dtype=bool)
+        if self._pair_signal.shape[0] != n:  # pairs are append-only: index arrays follow
+            signals = list(dict.fromkeys(t for t, _ in self._sig_pairs))
+            number = {t: i for i, t in enumerate(signals)}
+            self._pair_signal = np.array([number[t] for t, _ in self._sig_pairs], dtype=np.int64)
+            self._pair_link = np.array([k for _, k in self._sig_pairs], dtype=np.int64)
+            self._signal_names = signals
+        if len(wanted) <= FEW_PAIRS:  # a few: plain Python costs less than array calls
+            wanted = wanted.tolist()
+            pairs = [self._sig_pairs[u] for u in wanted]
+            tls = list(dict.fromkeys(t for t, _ in pairs))  # a signal read once per step
+            state_of = dict(zip(tls, self.vc.io.signal_states(tls), strict=True))
+            for u, (t, k) in zip(wanted, pairs, strict=True):
+                red[u] = state_of[t][k] not in PROCEED_STATES
+            return red
+        # Each signal read once; its state string's character at the pair's link, found in
+        # all the states joined (one array lookup for every pair).
+        read, where = np.unique(self._pair_signal[wanted], return_inverse=True)
+        names = self._signal_names
+        states = self.vc.io.signal_states([names[i] for i in read.tolist()])
+        lengths = np.fromiter(map(len, states), np.int64, len(states))
+        link = self._pair_link[wanted]
+        if not (link < lengths[where]).all():
+            raise IndexError("a signal's state has no link of a pair: its program changed?")
+        chars = np.frombuffer("".join(states).encode("latin-1"), dtype=np.uint8)
+        red[wanted] = ~PROCEEDS[chars[(np.cumsum(lengths) - lengths)[where] + link]]
+        return red
+
+    def _signal_authority(self, f_pos, p_pos, coupled) -> np.ndarray:
+        """Distance [m] to the first red signal ahead that binds each follower (numpy)."""
+        rel = self.sig_coord - f_pos[:, None]
+        ahead = (rel > 0.0) & (rel < self._signal_reach[:, None])
+        authority = np.full(len(self.vc.fleet.followers), np.inf)
+        if ahead.any():
+            head = self._convoy_head(p_pos)
+            # Only a coupled follower (its predecessor is the train right ahead of it, within
+            # T2T range) passes reds behind its leader.
+            head = np.where(coupled & np.isfinite(head), head, -np.inf)
+            passed = self.sig_coord < head[:, None]
+            # Signal states are read only when a signal ahead could bind: one the convoy's
+            # leader has not passed, or a merge signal.
+            candidates = ahead & (~passed | self.sig_merge)
+            if candidates.any():
+                red = self._signal_red(candidates)
+                authority = self._binding_reds(candidates, passed, red, f_pos)
+        return authority
+
+    def _binding_reds(self, candidates, passed, red, f_pos) -> np.ndarray:
+        red = red[self.sig_pair] & candidates
+        contested = red & passed & self.sig_merge
+        if contested.any():
+            passed = passed & ~self._rivals(contested)
+        binding = red & ~passed
+        to_signal = np.where(binding, self.sig_coord - STOP_LINE_M, np.inf).min(axis=1)
+        return to_signal - f_pos
+
+    def _signal_authority_compiled(self, f_pos, p_pos, coupled) -> np.ndarray:
+        """:meth:`_signal_authority` through :mod:`vc_traci.control.kernel`."""
+        n = len(f_pos)
+        authority = np.full(n, np.inf)
+        if not self._sig_pairs:
+            return authority
+        shape = self.sig_coord.shape
+        if self._sig_work is None or self._sig_work[0].shape != shape:
+            self._sig_work = (np.empty(shape, dtype=bool), np.empty(shape, dtype=bool))
+        cand, passed = self._sig_work
+        need = np.zeros(len(self._sig_pairs) + 1, dtype=bool)
+        count = kernel.signal_candidates(
+            self.sig_coord,
+            self.sig_merge,
+            self.sig_pair,
+            self._signal_reach,
+            f_pos,
+            p_pos,
+            coupled,
+            self.vc.fleet.chained,
+            self.vc.fleet.pred_follower,
+            self.vc.paths.p_offset,
+            self.vc.fleet.chain_depth,
+            cand,
+            passed,
+            need,
+        )
+        if count <= 0:
+            return authority
+        red = self.signal_red_pairs(np.flatnonzero(need[:-1]))
+        contested = kernel.signal_authority(
+            self.sig_coord,
+            self.sig_pair,
+            self.sig_merge,
+            cand,
+            passed,
+            red,
+            f_pos,
+            STOP_LINE_M,
+            authority,
+        )
+        if contested:  # rivals at a merge: asked of SUMO, as in the numpy path
+            return self._binding_reds(cand, passed, red, f_pos)
+        return authority
+
+    def leaders(self):
+        """SUMO's leader of each follower on its path within the look-ahead, as masks (another
+        train / its predecessor) and the gap to it [m, front to rear, minGap included]."""
+        none = ("", 0.0)
+        n = len(self.vc.fleet.followers)
+        if self._leads_followers is self.vc.fleet.followers:
+            leads = self._leads[:n]
+            if self.vc.io.subscribes:  # None without a leader (the getters give ("", -1))
+                leads = [lead or none for lead in leads]
+        else:
+            of = self.leader_map()
+            leads = [of.get(f) or none for f in self.vc.fleet.followers]
+        names, gaps = zip(*leads, strict=True) if n else ((), ())
+        gap = np.fromiter(gaps, float, n) + self.vc.fleet.follower_min_gap
+        coupled = np.fromiter(map(operator.eq, names, self.vc.fleet.pred_id_list), bool, n)
+        other = np.fromiter(map(bool, names), bool, n) & ~coupled
+        return other, coupled, gap
+
+    def leader_map(self) -> dict:
+        """Follower -> SUMO's leader (id, gap [m]) as read this step (None: no leader)."""
+        if self._leader_of is None:
+            self._leader_of = dict(zip(self._leads_ids, self._leads, strict=True))
+        return self._leader_of
+
+    def _convoy_head(self, p_pos: np.ndarray) -> np.ndarray:
+        """Front of each follower's convoy leader [m, in the follower's route frame]: its
+        predecessor's position, or, where the predecessor is a follower too, that follower's
+        head carried over by the frame offset (a fixed point, at most one pass per train)."""
+        head = p_pos
+        if self.vc.fleet.chain_depth:
+            idx = np.where(self.vc.fleet.chained, self.vc.fleet.pred_follower, 0)
+            for _ in range(self.vc.fleet.chain_depth):
+                head = np.where(self.vc.fleet.chained, head[idx] + self.vc.paths.p_offset, p_pos)
+        return head
+
+    def _rivals(self, contested: np.ndarray) -> np.ndarray:
+        """For red merge signals a follower would pass behind its predecessor: True where a
+        train outside the convoy competes for the junction (SUMO's rival vehicles)."""
+        out = np.zeros_like(contested)
+        tl = self.vc.api.trafficlight
+        for j, k in zip(*np.nonzero(contested), strict=True):
+            t, link = self._sig_pairs[self.sig_pair[j, k]]
+            convoy = self.vc.coupling.convoy_of(self.vc.fleet.followers[j])
+            rivals = set(tl.getRivalVehicles(t, link)) | set(tl.getPriorityVehicles(t, link))
+            out[j, k] = bool(rivals - convoy)
+        return out
+
+    def speed_limit(self, f_pos, f_v, authority) -> np.ndarray:
+        """The speed limit of the step [m/s]: the track's, with the braking curve to every
+        lower limit ahead (at SPEED_CURVE_FRACTION of SB, from where the train is after this
+        step), the vType's, and the braking curve to the end of the movement authority. Also
+        keeps the track limit in force at each follower (``_track_limit``, for overspeed)."""
+        b = self._curve_decel
+        if self.vc.compiled:
+            prof = self.speed_profile
+            limit, self.track_limit = np.empty(len(f_pos)), np.empty(len(f_pos))
+            kernel.speed_limits(
+                f_pos,
+                f_v,
+                prof.starts_m,
+                prof._ends,
+                prof._limits_sq,
+                prof.limits_mps,
+                b,
+                self.vc.fleet.follower_max_speed,
+                authority,
+                self.vc.dt_s,
+                limit,
+                self.track_limit,
+            )
+            return limit
+        self.track_limit = None
+        track = self.speed_profile.allowed_speed(f_pos, b, f_v * self.vc.dt_s)
+        limit = np.minimum(track, self.vc.fleet.follower_max_speed)
+        if np.isfinite(authority).any():
+            room = np.maximum(authority - f_v * self.vc.dt_s, 0.0)
+            limit = np.minimum(limit, np.sqrt(2.0 * b * room))
+        return limit

@@ -1,0 +1,145 @@
+"""Readings: the state of every tracked vehicle after SUMO's step, read by the cheapest path
+(``vehicle_io``): positions along the route, speeds, and the accelerations the predecessors
+send, computed from two steps' speeds where that is SUMO's own value bit for bit.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import kernels as rk
+from .rail_rules import INVALID
+
+FEW_ROWS = 16  # accel_of: up to this many vehicles, SUMO's getters cost less than the arrays
+ROUTE_CHECK_STEPS = 10  # every vehicle's route read at least this often (routes_can_change off)
+
+
+class Readings:
+    """What the listener knows of every tracked vehicle this step."""
+
+    def __init__(self, vc):
+        self.vc = vc
+        self.position = self.speed = np.zeros(0)
+        # Speeds of the last read, in the current rows, if it was one step ago (accel_of).
+        self.speed_prev: np.ndarray | None = None
+        self._speed_before: np.ndarray | None = None  # ... set by a membership change
+        self._read_at_s = -np.inf
+        self._invalid = np.zeros(0, dtype=bool)
+        self._any_invalid = False
+        self._reads = 0
+
+    def on_rows(self, keep: np.ndarray | None, n_new: int) -> None:
+        """The fleet's rows changed (``keep``: the kept rows' mask, None if none left; then
+        ``n_new`` came): last step's speeds in the new rows, NaN for the vehicles that came,
+        and for all if the last read does not match the rows it had (``accel_of``)."""
+        kept = len(self.vc.fleet.ids) - n_new
+        if keep is None and len(self.speed) == kept:
+            last = self.speed
+        elif keep is not None and len(self.speed) == len(keep):
+            last = self.speed[keep]
+        else:
+            last = np.full(kept, np.nan)
+        self._speed_before = np.concatenate([last, np.full(n_new, np.nan)])
+
+    def read(self) -> tuple[int, list[str], np.ndarray]:
+        """Positions along the route and speeds of every tracked vehicle, this step; returns
+        the routes read with them for ``Paths.note_routes``: (flags: bit 1 when a route index
+        dropped, route ids, route indices)."""
+        every = self.vc.paths.routes_can_change or self._reads % ROUTE_CHECK_STEPS == 0
+        self._reads += 1
+        if every:
+            speed, distance, route_ids, index = self.vc.io.read(self.vc.fleet.ids)
+        else:
+            rows, watched = self.vc.paths.watched_routes()
+            speed, distance, some_ids, some_index = self.vc.io.read(self.vc.fleet.ids, watched)
+            route_ids, index = self.vc.fleet.route_ids.copy(), self.vc.fleet.route_index.copy()
+            for r, rid in zip(rows.tolist(), some_ids, strict=True):
+                route_ids[r] = rid
+            index[rows] = some_index
+        # A vehicle in transit (teleporting) reports SUMO's invalid value for all of these:
+        # it becomes NaN here, so it never reaches the math or an output as a number.
+        if len(speed) == len(self.vc.fleet.route_index) and rk.AVAILABLE:
+            flags = rk.read_checks(speed, distance, index, self.vc.fleet.route_index, INVALID)
+        else:
+            flags = int(bool(len(speed)) and min(speed.min(), distance.min()) <= INVALID)
+            flags |= 2 * bool((index < self.vc.fleet.route_index).any())
+        self._any_invalid = bool(flags & 1)
+        if self._any_invalid:
+            invalid = (speed == INVALID) | (distance == INVALID)
+            speed[invalid] = distance[invalid] = np.nan
+            self._invalid = invalid
+        before = self._speed_before if self._speed_before is not None else self.speed
+        step_ago = abs(self.vc.time_s - self._read_at_s - self.vc.dt_s) < 1e-9
+        self.speed_prev = before if step_ago and len(before) == len(speed) else None
+        self._speed_before, self._read_at_s = None, self.vc.time_s
+        self.speed, self.position = speed, self.vc.fleet.base + distance
+        return flags, route_ids, index
+
+    def road(self, row: int) -> str:
+        """The edge (or junction lane, ``:...``) the vehicle of ``row`` is on."""
+        return self.vc.io.road(row, self.vc.fleet.ids[row])
+
+    def lane_pos(self, row: int) -> float:
+        return self.vc.io.lane_pos(row, self.vc.fleet.ids[row])
+
+    def accel_of(self, rows: np.ndarray) -> np.ndarray:
+        """SUMO's acceleration of the vehicles of ``rows`` [m/s^2] (NaN in transit)."""
+        rows = np.asarray(rows, dtype=int)
+        if self.vc.io.subscribes or self.speed_prev is None or len(rows) <= FEW_ROWS:
+            accel = self.vc.io.accel(self._ids_of_rows(rows), rows)
+        else:
+            # SUMO's acceleration is (v - v_before) / dt of the step, bit for bit (its
+            # SPEED2ACCEL; checked on 650,000 vehicle-steps of 5 scenarios): computed from the
+            # speeds read, asked of SUMO only where last step's speed is unknown (a vehicle
+            # that just came, or comes back from transit).
+            accel = (self.speed[rows] - self.speed_prev[rows]) / self.vc.dt_s
+            unknown = np.flatnonzero(accel != accel)
+            if len(unknown):
+                sub = rows[unknown]
+                accel[unknown] = self.vc.io.accel([self.vc.fleet.ids[r] for r in sub.tolist()], sub)
+        if self._any_invalid:  # (SUMO reports its invalid value only for a vehicle in transit)
+            bad = (accel == INVALID) | self._invalid[rows]
+            accel[bad] = np.nan
+        return accel
+
+    def _ids_of_rows(self, rows: np.ndarray) -> list[str]:
+        return (
+            self.vc.fleet.pred_list
+            if rows is self.vc.fleet.p_rows
+            else [self.vc.fleet.ids[r] for r in rows.tolist()]
+        )
+
+    @property
+    def accel(self) -> np.ndarray:
+        """Acceleration of every tracked vehicle [m/s^2] (read when asked)."""
+        return self.accel_of(np.arange(len(self.vc.fleet.ids)))
+
+    def predecessor_state(self):
+        """(position, speed, accel) each follower's predecessor sends. One that has left the
+        network is a virtual train running on at its last speed (see ``Fleet._follower_row``); one
+        that has not departed yet, or is in transit, sends nothing (NaN: a lost packet)."""
+        real = self.vc.fleet.p_rows >= 0
+        if self.vc.fleet.all_real:
+            r = self.vc.fleet.p_rows
+            pos = (
+                self.position[r] + self.vc.paths.p_offset
+                if self.vc.paths.offset_any
+                else self.position[r]
+            )
+            return pos, self.speed[r], self.accel_of(r), real
+        rows = np.where(real, self.vc.fleet.p_rows, 0)
+        nan = np.full(len(rows), np.nan)
+        if len(self.vc.fleet.ids):
+            pos = np.where(real, self.position[rows] + self.vc.paths.p_offset, nan)
+            v = np.where(real, self.speed[rows], nan)
+            a = np.where(real, self.accel_of(rows), nan)
+        else:
+            pos, v, a = nan, nan.copy(), nan.copy()
+        left = self.vc.fleet.has_left & ~real
+        if left.any():
+            p0, v0, t0 = self.vc.fleet.gone_state[:, left]
+            pos[left] = np.maximum(
+                p0 + v0 * (self.vc.time_s - t0), self.vc.fleet.virtual_front[left]
+            )
+            v[left], a[left] = v0, 0.0
+        return pos, v, a, real
