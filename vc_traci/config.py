@@ -69,6 +69,8 @@ RAIL_TRAIN_DEFAULTS = {  # trainType: (length [m], decel [m/s^2])
     "MireoPlusH": (46.56, 1.1),
     "custom": (100.0, 1.0),
 }
+# The root elements SUMO 1.28 loads an additional file with (its XML handlers accept any).
+ADDITIONAL_ROOTS = ("additional", "additionals", "routes")
 RAIL_EMERGENCY_EXTRA = 0.3  # Rail model: default emergencyDecel = decel + this
 
 
@@ -383,7 +385,7 @@ def read_vtype_attributes(files: dict[str, list[Path]], roots=None) -> dict[str,
 def _route_roots(files: dict[str, list[Path]]) -> list[tuple[Path, ET.Element]]:
     out = []
     for key, roots in (
-        ("additional-files", ("additional", "routes")),
+        ("additional-files", ADDITIONAL_ROOTS),
         ("route-files", ("routes",)),
     ):
         for p in files[key]:
@@ -737,24 +739,46 @@ def _check_vtype_physics(
         leader = c[0]
         vt = vtypes[vehicles[leader].vtype]
         eb = trains.get(vt.id, train).emergency_brake
-        file = Path(vt.source).name
-        if vt.decel > vt.emergency_decel:
+        _check_leader_braking(
+            vt, eb, field_of(vt.id, "emergency_brake"), f"convoy leader {leader!r}", src
+        )
+
+
+def _check_leader_braking(vt: VTypeInfo, eb: float, field: str, who: str, src: str) -> None:
+    """A SUMO-driven train of vType ``vt`` may brake at its ``decel`` and, when it must, at its
+    ``emergencyDecel``: neither may exceed the EB its followers assume (``field``)."""
+    file = Path(vt.source).name
+    if vt.decel > vt.emergency_decel:
+        raise ConfigError(
+            f"vType[{vt.id!r}].decel",
+            f"decel = {vt.decel:g} m/s^2 is above emergencyDecel = {vt.emergency_decel:g} "
+            f"m/s^2 (vType of {who})",
+            vt.source,
+        )
+    for what, value in (("emergencyDecel", vt.emergency_decel), ("decel", vt.decel)):
+        if value > eb + 1e-9:
             raise ConfigError(
-                f"vType[{vt.id!r}].decel",
-                f"decel = {vt.decel:g} m/s^2 is above emergencyDecel = {vt.emergency_decel:g} "
-                f"m/s^2 (vType of convoy leader {leader!r})",
-                vt.source,
+                field,
+                f"EB = {eb:g} m/s^2 is below {what} = {value:g} m/s^2 of SUMO vType "
+                f"{vt.id!r} ({file}) that drives {who}: its followers' RBD (6) would not hold; "
+                f"set emergency_brake >= {value:g} or lower the vType's {what}",
+                src,
             )
-        for what, value in (("emergencyDecel", vt.emergency_decel), ("decel", vt.decel)):
-            if value > eb + 1e-9:
-                raise ConfigError(
-                    field_of(vt.id, "emergency_brake"),
-                    f"EB = {eb:g} m/s^2 is below {what} = {value:g} m/s^2 of SUMO vType "
-                    f"{vt.id!r} ({file}) that drives convoy leader {leader!r}: its followers' "
-                    f"RBD (6) would not hold; set emergency_brake >= {value:g} or lower the "
-                    f"vType's {what}",
-                    src,
-                )
+
+
+def _check_candidate_braking(vehicles, vtypes, trains: dict, train: TrainParams, src: str):
+    """Dynamic coupling: any rail vehicle may become a predecessor, so the braking of every
+    rail vType in use must fit its train's EB, as a static convoy leader's does."""
+    seen = {}
+    for vid, v in sorted(vehicles.items()):
+        if v.vtype in vtypes and v.vclass in RAIL_CLASSES and v.vtype not in seen:
+            seen[v.vtype] = vid
+    for vtype, vid in seen.items():
+        field = f"trains.{vtype}.emergency_brake" if vtype in trains else "train.emergency_brake"
+        who = f'{vid!r}, a possible predecessor under [coupling] mode = "dynamic"'
+        _check_leader_braking(
+            vtypes[vtype], trains.get(vtype, train).emergency_brake, field, who, src
+        )
 
 
 def read_platforms(roots) -> dict[str, tuple[float, str]]:
@@ -784,7 +808,11 @@ def _coupling(data, step_s: float, src: str) -> CouplingParams:
     mode = checks.string(get("mode"), "coupling.mode", src, config_schema.COUPLING_MODES)
     common = checks.number(get("min_common_m"), "coupling.min_common_m", src, lo=0.0, hi=1e6)
     reach = checks.number(get("range_m"), "coupling.range_m", src, lo=1.0, hi=1e5)
-    every = checks.number(get("check_every_s"), "coupling.check_every_s", src, lo=step_s, hi=1e4)
+    # Not written: 1 s, or one step where the step is longer (a default never fails its range).
+    every = data.get(
+        "check_every_s", max(config_schema.default("coupling", "check_every_s"), step_s)
+    )
+    every = checks.number(every, "coupling.check_every_s", src, lo=step_s, hi=1e4)
     return CouplingParams(mode, float(common), float(reach), float(every))
 
 
@@ -964,6 +992,8 @@ def load_scenario(path: str | Path) -> Scenario:
         return checks.number(value, name, src, lo=0.0, lo_open=True, hi=checks.MAX_TIME_S)
 
     every = positive_time("trajectory_every_s")
+    if "trajectory_every_s" not in data:
+        every = max(every, step)  # not written: 1 s, or every step where the step is longer
     if every < step - 1e-12:
         raise ConfigError("trajectory_every_s", f"must be >= step_length_s = {step}", src)
     deadlock_after = positive_time("deadlock_after_s")
@@ -988,7 +1018,7 @@ def load_scenario(path: str | Path) -> Scenario:
     controller = ControllerParams.from_mapping(data.get("controller", {}), src, "controller.")
     _prevalidate_params(TrainParams, data.get("train", {}), "train.", src)
     train = TrainParams.from_mapping(data.get("train", {}), src, "train.")
-    check_follower_pair(train, train, "train.")
+    check_follower_pair(train, train, "train.", src)
     in_use = sorted({v.vtype for v in vehicles.values()})
     trains = {}
     for vtype, tbl in data.get("trains", {}).items():
@@ -1001,6 +1031,7 @@ def load_scenario(path: str | Path) -> Scenario:
         trains[vtype] = TrainParams.from_mapping(
             {**data.get("train", {}), **tbl}, src, f"trains.{vtype}."
         )
+        check_follower_pair(trains[vtype], trains[vtype], f"trains.{vtype}.", src)
     coupling = _coupling(data.get("coupling", {}), step, src)
     if "convoys" not in data and coupling.mode != "dynamic":
         raise ConfigError("convoys", "missing: which trains form which convoy", src)
@@ -1015,6 +1046,8 @@ def load_scenario(path: str | Path) -> Scenario:
             except ConfigError as err:
                 raise ConfigError(f"convoys[{i}][{j}]", f"{c[j]!r}: {err.problem}", src) from None
     _check_vtype_physics(convoys, vehicles, vtypes, trains, train, src)
+    if coupling.mode == "dynamic":
+        _check_candidate_braking(vehicles, vtypes, trains, train, src)
     if policy == "convoy":
         _check_platforms(
             convoys, vehicles, trains, train, controller.d0_m, read_platforms(roots), src

@@ -108,7 +108,7 @@ KEYS: tuple[Key, ...] = (
         _NUM,
         "s",
         1.0,
-        "sampling of the trajectory table",
+        "sampling of the trajectory table (not written: `step_length_s` where that is longer)",
         ">= `step_length_s`, <= 1e9",
     ),
     Key(
@@ -437,7 +437,8 @@ KEYS = KEYS + (
         _NUM,
         "s",
         1.0,
-        "dynamic: how often trains look for a train to couple to",
+        "dynamic: how often trains look for a train to couple to (not written: `step_length_s` "
+        "where that is longer)",
         ">= `step_length_s`, <= 1e4",
     ),
 )

@@ -97,14 +97,17 @@ class TrainParams:
         return asdict(self)
 
 
-def check_follower_pair(follower: TrainParams, predecessor: TrainParams, name: str = "") -> None:
+def check_follower_pair(
+    follower: TrainParams, predecessor: TrainParams, name: str = "", source: str | None = None
+) -> None:
     """The RBD principle (6) needs SB_i < EB_{i-1}: the follower's service braking must be
-    weaker than the predecessor's emergency braking."""
+    weaker than the predecessor's emergency braking. ``source``: the file that set them."""
     if follower.service_brake >= predecessor.emergency_brake:
         raise ConfigError(
             f"{name}service_brake",
             f"SB_i = {follower.service_brake} m/s^2 must be < EB_(i-1) = "
             f"{predecessor.emergency_brake} m/s^2 of the predecessor (paper, after (6))",
+            source,
         )
 
 

@@ -167,6 +167,7 @@ class Fleet:
         # their bookkeeping took.
         self.membership_events = 0
         self.membership_wall_s = 0.0
+        self.removed_by_others = 0  # vehicles removed by the user's loop (or another client)
 
     def enlist(self, vid: str) -> None:
         """``vid`` becomes a follower at the next ``rebuild``."""
@@ -350,9 +351,19 @@ class Fleet:
             del self.follower_of[pred]
 
     def update_membership(self) -> None:
-        sim = self.vc.api.simulation
+        """Trains that arrived, departed, or were removed since the last step."""
+        api = self.vc.api
+        sim = api.simulation
         arrived = set(sim.getArrivedIDList())
         departed = sim.getDepartedIDList()
+        # A vehicle removed between two steps (vehicle.remove from the user's loop) is in the
+        # arrived list of the step before, already read: SUMO's vehicle count tells.
+        leaving = sum(v in self._seq_of for v in arrived) if arrived else 0
+        if api.vehicle.getIDCount() != len(self.ids) - leaving + len(departed):
+            known = set(api.vehicle.getIDList())
+            removed = [v for v in self.ids if v not in known and v not in arrived]
+            self.removed_by_others += len(removed)
+            arrived.update(removed)
         if not arrived and not departed:
             return
         t0 = time.perf_counter()

@@ -34,6 +34,8 @@ leaves too.
 
 from __future__ import annotations
 
+import logging
+
 import numpy as np
 from traci.step import StepListener
 
@@ -54,6 +56,7 @@ from .routes import RouteGeometry
 from .stop_plans import StopPlans
 
 __all__ = ["COUPLING_COLUMNS", "INVALID", "TELEPORT_OPTIONS", "VirtualCouplingListener"]
+_log = logging.getLogger(__name__)
 
 # Ten well-separated colours (matplotlib's tab10), RGBA 0-255, cycled over convoys.
 CONVOY_COLOURS = (
@@ -147,6 +150,8 @@ class VirtualCouplingListener(StepListener):
         self.last_command_mps = np.zeros(0)
         self._resend: set[str] = set()  # followers whose command SUMO dropped
         self._resend_every_step = resend_every_step
+        self.foreign_commands = 0  # follower-steps moved by a command the listener did not send
+        self._foreign_reported: set[str] = set()
         self.time_s = 0.0
         # The parts, each with its own state; ``step`` runs them in order.
         self.readings = Readings(self)
@@ -188,6 +193,7 @@ class VirtualCouplingListener(StepListener):
             return True
         if paths.any_cross:
             paths.refresh_offsets()
+        self._override_foreign_commands()
         p_pos, p_v, p_a, _ = self.readings.predecessor_state()
         f_pos, f_v = self.readings.position[fleet.f_rows], self.readings.speed[fleet.f_rows]
         # Movement authority: brake at SB to stop before its end (a speed limit of 0 there).
@@ -231,6 +237,34 @@ class VirtualCouplingListener(StepListener):
                 set_speed(fol[j], speed)
             fleet.sent_mps[changed] = speeds
         self.last_command_mps = v_new
+
+    def _override_foreign_commands(self) -> None:
+        """Under speed mode 0 a follower moves at exactly the speed last commanded; moving at
+        another one, it was commanded by someone else (``setSpeed``, ``slowDown`` from the
+        user's loop). That command is overridden now (the listener's is sent again), counted
+        in ``foreign_commands`` and reported once per follower."""
+        sent = self.fleet.sent_mps
+        if not len(sent):
+            return
+        v = self.readings.speed[self.fleet.f_rows]
+        foreign = (v != sent) & (sent == sent) & (v == v)
+        if not foreign.any():
+            return
+        ids = [self.fleet.followers[j] for j in np.flatnonzero(foreign).tolist()]
+        ids = [f for f in ids if f not in self._resend]  # SUMO dropped it: a new route
+        self.foreign_commands += len(ids)
+        for f in ids:
+            if f not in self._foreign_reported:
+                self._foreign_reported.add(f)
+                _log.warning(
+                    "%s was commanded by someone else at t = %.1f s (speed %.3f m/s, commanded "
+                    "%.3f m/s): overridden",
+                    f,
+                    self.time_s,
+                    float(v[self.fleet.followers.index(f)]),
+                    float(sent[self.fleet.followers.index(f)]),
+                )
+        self._resend.update(ids)
 
     def resend(self, vids) -> None:
         """SUMO dropped these vehicles' speed commands (a new route): send them again."""

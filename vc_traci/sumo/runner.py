@@ -470,6 +470,10 @@ def _finish(
         if vc and recorder.max_overspeed > -float("inf")
         else None,
         "infeasible_steps": listener.infeasible_steps,
+        # Commands on followers that the listener did not send (a user's loop), overridden;
+        # vehicles removed by someone else. Both 0 in a run of ``run``.
+        "foreign_commands_overridden": listener.foreign_commands,
+        "vehicles_removed_by_others": listener.fleet.removed_by_others,
         "max_follower_decel_mps2": listener.ride.max_decel_mps2 if vc else None,
         "follower_eb_steps": listener.ride.eb_steps if vc else None,
         "max_follower_jerk_mps3": listener.ride.max_jerk_mps3 if vc else None,
