@@ -189,11 +189,15 @@ def station_summary(
             if station in times_by_station.groups
             else passes.iloc[:0]
         )
-        convoys = (
+        labels = (
             p["convoy"].tolist()
             if "convoy" in p.columns
             else [convoy_of.get(t, t) for t in p["train"]]
         )
+        # A convoy's visit: the n-th pass of each of its trains here is its n-th visit (a loop,
+        # a repeat route or a flow passes a station once per lap). Each visit is one cycle.
+        lap = p.sort_values("time", kind="stable").groupby("train").cumcount()
+        convoys = [f"{c}\x00{n}" for c, n in zip(labels, lap.reindex(p.index), strict=True)]
         r = windowed_rates(p["time"], convoys, warmup_s, end_s)
         h = hw_by_station.get_group(station) if station in hw_by_station.groups else headways[:0]
         t_of = dict(zip(p["train"], p["time"], strict=True))

@@ -124,3 +124,54 @@ def test_init_without_a_single_sumocfg_is_one_line(tmp_path, capsys):
     assert "found 2 .sumocfg files" in err and "--sumocfg" in err and "\n" not in err
     assert main(["init", str(folder), "--sumocfg", "other.sumocfg"]) == 0
     assert tomllib.loads((folder / "vc.toml").read_text())["sumocfg"] == "other.sumocfg"
+
+
+def test_init_makes_no_convoy_of_a_flow_and_says_why(tmp_path, capsys):
+    """A SUMO flow's vehicles (f_0.0 .. f_0.3) look like a convoy by their ids, but depart a
+    period apart: separate services. init makes none of them a convoy, says why in the file,
+    and the run keeps every train's own dwells."""
+    from conftest import STRAIGHT_CFG, STRAIGHT_EDGES, STRAIGHT_NODES, build_net
+
+    folder = tmp_path / "flow"
+    folder.mkdir()
+    build_net(folder, "straight", STRAIGHT_NODES, STRAIGHT_EDGES)
+    vtype = re.search(r"<vType .*?/>", (ROOT / "tests" / "conftest.py").read_text(), re.S).group(0)
+    (folder / "straight.rou.xml").write_text(
+        f"""<routes>
+  {vtype}
+  <route id="r" edges="track"/>
+  <flow id="f_0" type="metro" route="r" begin="0" period="132" number="4" departPos="120"
+        departSpeed="0">
+    <stop busStop="S1" duration="10"/>
+    <stop busStop="S2" duration="10"/>
+  </flow>
+</routes>"""
+    )
+    (folder / "stops.add.xml").write_text(
+        """<additional>
+  <trainStop id="S1" lane="track_0" startPos="1500" endPos="1840"/>
+  <trainStop id="S2" lane="track_0" startPos="4000" endPos="4340"/>
+</additional>"""
+    )
+    cfg = STRAIGHT_CFG.replace(
+        '<route-files value="straight.rou.xml"/>',
+        '<route-files value="straight.rou.xml"/><additional-files value="stops.add.xml"/>',
+    ).replace('<end value="400"/>', '<end value="1200"/>')
+    (folder / "straight.sumocfg").write_text(cfg)
+    assert main(["init", str(folder)]) == 0
+    assert "0 convoys" in capsys.readouterr().out
+    text = (folder / "vc.toml").read_text()
+    assert '# not a convoy: ["f_0.0", "f_0.1", "f_0.2", "f_0.3"]: they depart at different' in text
+    scenario = load_scenario(folder)
+    assert scenario.convoys == () and scenario.coupling.mode == "dynamic"
+    out = tmp_path / "out"
+    args = ["run", str(folder), "--no-plots", "--no-progress", "--out", str(out)]
+    assert main(args) == 0
+    stations = json.loads((out / "summary.json").read_text())["stations"]
+    assert [s["station"] for s in stations] == ["S1", "S2"]
+    # Every station rated: 4 trains passed each (the line is one block: they run 258.5 s apart).
+    assert all(s["trains"] == 4 and s["trains_per_h"] > 0 for s in stations), stations
+    from vc_traci.outputs import read_table
+
+    dwells = read_table(out, "stations")
+    assert len(dwells) == 8 and (dwells["dwell"] >= 9.9).all(), dwells

@@ -99,3 +99,16 @@ def test_dynamic_coupling_refuses_an_eb_below_a_possible_predecessors_braking(me
     # Declared honestly, it loads.
     edit(toml, r"emergency_brake = 1\.7\nmax_brake = 1\.7", "emergency_brake = 1.8")
     assert load_scenario(metro_copy).coupling.mode == "dynamic"
+
+
+def test_collisions_are_never_hidden_by_a_teleport(straight_scenario, tmp_path):
+    """run keeps colliding vehicles where they are (warn), whatever the sumocfg says, unless
+    --sumo-args chooses another action."""
+    from vc_traci.sumo.runner import sumo_args
+
+    s = load_scenario(straight_scenario)
+    args = sumo_args(s, tmp_path)
+    assert args[args.index("--collision.action") + 1] == "warn"
+    args = sumo_args(s, tmp_path, ["--collision.action", "remove"])
+    assert args.count("--collision.action") == 1
+    assert args[args.index("--collision.action") + 1] == "remove"

@@ -187,3 +187,25 @@ def test_station_table_counts_each_call_of_a_loop_route():
         ["B", 100.0, 25.0],
         ["A", 420.0, 30.0],
     ]
+
+
+def test_a_convoy_on_a_loop_counts_every_lap_in_whole_cycles():
+    """One static convoy of 3 lapping a ring every 600 s (trains 8 s apart): each lap is one
+    cycle, 3 trains per 600 s = 18 trains/h and 6 convoys/h; not one cycle with every later
+    lap counted inside it (no rate at all from one convoy before)."""
+    rows = [("S", f"c.{k}", lap * 600.0 + 8.0 * k) for lap in range(6) for k in range(3)]
+    passes = pd.DataFrame(rows, columns=["station", "train", "time"])
+    (s,) = metrics.station_summary(passes, {f"c.{k}": "c" for k in range(3)}, ["S"])
+    assert s["trains_per_h"] == pytest.approx(18.0) and s["convoys_per_h"] == pytest.approx(6.0)
+    assert s["passes"] == 15 and s["convoys"] == 5 and s["window_s"] == 3000.0
+    assert s["mean_convoy_headway_s"] == pytest.approx(600.0)
+
+
+def test_independent_trains_on_a_loop_each_pass_counts():
+    """Four trains (a flow) 132 s apart, each passing a ring's station every 528 s, 4 laps:
+    every pass counts, 3600 / 132 trains/h, within 10 % of the passes over the window."""
+    rows = [("S", f"f.{i}", lap * 528.0 + 132.0 * i) for lap in range(4) for i in range(4)]
+    passes = pd.DataFrame(rows, columns=["station", "train", "time"])
+    (s,) = metrics.station_summary(passes, {}, ["S"])
+    assert s["trains_per_h"] == pytest.approx(3600.0 / 132.0)
+    assert s["passes"] == 15 and s["window_s"] == pytest.approx(15 * 132.0)

@@ -172,7 +172,8 @@ def _rail_vehicles(vehicles, vtypes, distributions) -> list[config.VehicleInfo]:
 
 def _dotted_groups(rail: list[config.VehicleInfo]) -> dict[str, list[str]] | None:
     """``<convoy>.<position>`` groups (by position) if every rail vehicle's id has that form
-    and every group shares a route; else None."""
+    and every group shares a route and a depart time; else None. (The vehicles of a SUMO flow
+    are ``<flow>.<n>`` too, but depart a period apart: separate services, not a convoy.)"""
     groups: dict[str, list[tuple[int, config.VehicleInfo]]] = {}
     for v in rail:
         m = _DOTTED.fullmatch(v.id)
@@ -184,8 +185,34 @@ def _dotted_groups(rail: list[config.VehicleInfo]) -> dict[str, list[str]] | Non
         members.sort(key=lambda p: p[0])
         if len({v.route for _, v in members}) > 1 or len({p for p, _ in members}) < len(members):
             return None
+        if len({v.depart for _, v in members}) > 1 or members[0][1].depart is None:
+            return None
         out[name] = [v.id for _, v in members]
     return out or None
+
+
+def _not_convoys(rail: list[config.VehicleInfo]) -> list[tuple[list[str], str]]:
+    """Groups of ``<name>.<n>`` ids that look like convoys but depart at different times (a
+    SUMO flow's vehicles): why ``init`` makes no convoy of them."""
+    groups: dict[str, list[config.VehicleInfo]] = {}
+    for v in rail:
+        m = _DOTTED.fullmatch(v.id)
+        if m:
+            groups.setdefault(m.group("convoy"), []).append(v)
+    out = []
+    for members in groups.values():
+        departs = sorted({v.depart for v in members if v.depart is not None})
+        if len(members) > 1 and len(departs) > 1:
+            ids = [v.id for v in members]
+            gap = min(b - a for a, b in zip(departs, departs[1:], strict=False))
+            out.append(
+                (
+                    ids,
+                    f"they depart at different times ({gap:g} s apart or more): separate "
+                    "services (a flow), not a convoy",
+                )
+            )
+    return out
 
 
 def _pattern_for(names) -> str:
@@ -311,7 +338,7 @@ def _render(
             exact = name in ("mass_kg", "length_m", "service_brake", "emergency_brake", "max_brake")
             text = toml_value(float(value)) if exact else _derived(value)
             out.append(_line(f"{name} = {text}", notes[vt_id][name]))
-    out += ["", "[convoys]"]
+    out += ["", "[convoys]" if mode != "none" else "[coupling]"]
     if mode == "id_pattern":
         out += [
             "# Candidate convoys from the vehicle ids <convoy>.<position> (position 0 = leader,",
@@ -336,12 +363,18 @@ def _render(
     else:
         out += [
             "# No candidate convoy found (no rail vehicles sharing a route and depart time, and no",
-            "# ids <convoy>.<position>). The loader needs one of:",
+            "# ids <convoy>.<position> that do): trains couple dynamically as they meet on a",
+            "# common path (docs/coupling.md). For static convoys, replace this table by",
+            "# [convoys] with one of:",
             '# explicit = [["leader", "follower1", "follower2"]]',
             "# id_pattern = '^(?P<convoy>c\\d+)\\.(?P<position>\\d+)$'",
+            'mode = "dynamic"',
         ]
     for c, reason in refused:
-        out.append(f"# left out, the loader refuses {json.dumps(c)}: {reason}")
+        if reason.startswith("they depart at different times"):
+            out.append(f"# not a convoy: {json.dumps(c)}: {reason}")
+        else:
+            out.append(f"# left out, the loader refuses {json.dumps(c)}: {reason}")
     follower = convoys[0][1] if convoys else "c00.1"
     out += [
         "",
@@ -453,7 +486,7 @@ def init_scenario(
             mode = "explicit"
     else:
         mode, convoys = "explicit", _depart_groups(rail)
-    refused: list[tuple[list[str], str]] = []
+    refused: list[tuple[list[str], str]] = [] if dotted is not None else _not_convoys(rail)
     kept = []
     for c in convoys:
         problem = _physics_problem(c, vehicles, vtypes, trains)

@@ -81,6 +81,10 @@ def sumo_args(scenario: Scenario, sumo_dir: Path, extra: list[str] | None = None
                 f"{given} is set by vc_traci ({MANAGED_OPTIONS[given]}); SUMO refuses an "
                 "option given twice",
             )
+    if "--collision.action" not in extra:
+        # A collision is never hidden: SUMO's default (teleport) would move a colliding train
+        # ahead and turn one collision into an absurd gap; warn keeps both where they are.
+        args += ["--collision.action", "warn"]
     for option in TELEPORT_OPTIONS:
         if f"--{option}" not in extra:
             # VC followers must never be teleported (a follower waiting behind a long dwell
