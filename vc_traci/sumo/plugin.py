@@ -91,6 +91,11 @@ def _check_no_teleports(api, source: str | None = None) -> None:
             )
 
 
+def _part(part: str, name: str, doc: str | None = None) -> property:
+    """A read-only attribute of the listener that lives in one of its parts."""
+    return property(lambda self: getattr(getattr(self, part), name), doc=doc)
+
+
 class VirtualCouplingListener(StepListener):
     """A TraCI step listener running every VC follower of ``scenario`` in one batch.
 
@@ -344,95 +349,31 @@ class VirtualCouplingListener(StepListener):
         return real, gap, safe
 
     # --- what the recorder, the watch and a user's loop read ------------------------------
-    @property
-    def ids(self) -> list[str]:
-        """Tracked vehicles, in row order."""
-        return self.fleet.ids
-
-    @property
-    def row_of(self):
-        return self.fleet.row_of
-
-    @property
-    def followers(self) -> list[str]:
-        """Followers under control, in link order."""
-        return self.fleet.followers
-
-    @property
-    def f_rows(self) -> np.ndarray:
-        return self.fleet.f_rows
-
-    @property
-    def p_rows(self) -> np.ndarray:
-        return self.fleet.p_rows
-
-    @property
-    def position(self) -> np.ndarray:
-        """Every tracked vehicle's position along its route [m], this step."""
-        return self.readings.position
-
-    @property
-    def speed(self) -> np.ndarray:
-        """Every tracked vehicle's speed [m/s], this step."""
-        return self.readings.speed
+    ids = _part("fleet", "ids", "Tracked vehicles, in row order.")
+    row_of = _part("fleet", "row_of")
+    followers = _part("fleet", "followers", "Followers under control, in link order.")
+    f_rows = _part("fleet", "f_rows")
+    p_rows = _part("fleet", "p_rows")
+    position = _part(
+        "readings", "position", "Every tracked vehicle's position along its route [m], this step."
+    )
+    speed = _part("readings", "speed", "Every tracked vehicle's speed [m/s], this step.")
+    predecessor_of = _part("fleet", "predecessor_of")
+    base_m = _part("fleet", "base_m")
+    route_info = _part("fleet", "route_info")
+    train_of = _part("fleet", "train_of")
+    rows_version = _part("fleet", "rows_version")
+    rows_change = _part("fleet", "rows_change")
+    membership_version = _part("fleet", "membership_version")
+    membership_events = _part("fleet", "membership_events")
+    membership_wall_s = _part("fleet", "membership_wall_s")
+    route_version = _part("paths", "route_version")
+    rerouted = _part("paths", "rerouted")
+    routes_can_change = _part("paths", "routes_can_change")
+    unexpected_route_changes = _part("paths", "unexpected_route_changes")
+    coupling_events = _part("coupling", "coupling_events")
 
     @property
     def accel(self) -> np.ndarray:
         """Acceleration of every tracked vehicle [m/s^2] (read when asked)."""
         return self.readings.accel_of(np.arange(len(self.fleet.ids)))
-
-    @property
-    def predecessor_of(self) -> dict[str, str]:
-        return self.fleet.predecessor_of
-
-    @property
-    def base_m(self) -> dict[str, float]:
-        return self.fleet.base_m
-
-    @property
-    def route_info(self) -> dict[str, dict]:
-        return self.fleet.route_info
-
-    @property
-    def train_of(self) -> dict[str, train.TrainParams]:
-        return self.fleet.train_of
-
-    @property
-    def rows_version(self) -> int:
-        return self.fleet.rows_version
-
-    @property
-    def rows_change(self):
-        return self.fleet.rows_change
-
-    @property
-    def membership_version(self) -> int:
-        return self.fleet.membership_version
-
-    @property
-    def membership_events(self) -> int:
-        return self.fleet.membership_events
-
-    @property
-    def membership_wall_s(self) -> float:
-        return self.fleet.membership_wall_s
-
-    @property
-    def route_version(self) -> int:
-        return self.paths.route_version
-
-    @property
-    def rerouted(self) -> list[str]:
-        return self.paths.rerouted
-
-    @property
-    def routes_can_change(self) -> bool:
-        return self.paths.routes_can_change
-
-    @property
-    def unexpected_route_changes(self) -> int:
-        return self.paths.unexpected_route_changes
-
-    @property
-    def coupling_events(self) -> list[tuple]:
-        return self.coupling.coupling_events
