@@ -18,6 +18,7 @@ import json
 import os
 import shutil
 import signal
+import stat
 import subprocess
 import sys
 import threading
@@ -62,10 +63,15 @@ def exit_with_parent(cleanup: str | None = None, grace_s: float = 3.0) -> None:
     Should the run not end within ``grace_s``, the thread removes the folder and exits the
     process itself (code 3). Does nothing in a process not started by :func:`run_json_child`.
     """
-    fd = os.environ.pop(LIFELINE_ENV, None)
-    if not fd:
+    given = os.environ.pop(LIFELINE_ENV, None)
+    if not given or not given.isdigit():
         return
-    lifeline = int(fd)
+    lifeline = int(given)
+    try:  # the read end of the parent's pipe; one inherited from further up is not open here
+        if not stat.S_ISFIFO(os.fstat(lifeline).st_mode):
+            return
+    except OSError:
+        return
 
     def stop(signum, frame):
         raise SystemExit(EXIT_PARENT_GONE)
