@@ -89,8 +89,8 @@ def line(tmp_path_factory):
     return d
 
 
-@pytest.fixture(scope="module")
-def run(line):
+@pytest.fixture(scope="module", params=[True, False], ids=["compiled", "numpy"])
+def run(line, request):
     scenario = load_scenario(line)
     api = connection.start(
         ["-c", str(scenario.sumocfg), "--step-length", str(DT), "--time-to-teleport", "-1"]
@@ -100,7 +100,8 @@ def run(line):
     rec["infeasible"] = 0
     listener_id = None
     try:
-        vc = VirtualCouplingListener(api, scenario)
+        # Both the compiled step and its numpy reference: each path's speed limits are checked.
+        vc = VirtualCouplingListener(api, scenario, compiled=request.param)
         listener_id = api.addStepListener(vc)
         recorder = RunRecorder(vc, 1.0)
         stop_x = PLATFORM[1] - 0.5
