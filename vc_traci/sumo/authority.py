@@ -63,6 +63,15 @@ class Authority:
                     self._subscribed_signals.add(t)
         return [pair_index[(t, int(k))] for _, t, k in signals]
 
+    def watch_leader(self, vid: str) -> None:
+        """``vid`` was handed over: its SUMO leader is read every step from now on."""
+        self.vc.io.watch_leader(vid, LEADER_LOOKAHEAD_M)
+        self.leader_watch.add(vid)
+
+    def forget(self, vids) -> None:
+        """These left the network: their leaders are not read any more."""
+        self.leader_watch -= set(vids)
+
     def watch_leaders(self, followers: list[str], follower_set: set[str]) -> None:
         """The vehicles whose leader is read each step: the followers first, then every other
         train ever handed over."""

@@ -13,7 +13,6 @@ import numpy as np
 from ..control import spacing
 from ..errors import ConfigError
 from .rail_rules import (
-    LEADER_LOOKAHEAD_M,
     SPEED_MODE_COMMANDED,
     SPEED_MODE_SUMO,
     STOP_LINE_M,
@@ -45,6 +44,12 @@ class Coupling:
         if self.dynamic and vc.time_s + 1e-9 >= self._next_coupling_check:
             self._next_coupling_check = vc.time_s + vc.scenario.coupling.check_every_s
             self.couple_trains()
+
+    def log(self, event: str, follower: str, predecessor, edge: str, position_m, reason: str):
+        """One row of the couplings table, at this step's time."""
+        self.coupling_events.append(
+            (self.vc.time_s, event, follower, predecessor, edge, position_m, reason)
+        )
 
     def release_left_elsewhere(self) -> None:
         """Release the followers whose predecessor left the network short of their route's
@@ -112,16 +117,13 @@ class Coupling:
             self.vc.plans.own_dwell.add(x)
             self.hand_over(x, float(self.vc.readings.position[i]))
             edge = self.vc.readings.road(i)
-            self.coupling_events.append(
-                (
-                    self.vc.time_s,
-                    "coupling",
-                    x,
-                    y,
-                    edge,
-                    float(self.vc.readings.position[i]),
-                    "paths coincide",
-                )
+            self.log(
+                "coupling",
+                x,
+                y,
+                edge,
+                float(self.vc.readings.position[i]),
+                "paths coincide",
             )
             coupled = True
         if coupled:
@@ -204,10 +206,9 @@ class Coupling:
         edge = self.vc.readings.road(i)
         self.vc.fleet.drop_follower(f)
         pred = self.vc.fleet.predecessor_of.pop(f, None)
-        self.coupling_events.append((self.vc.time_s, "decoupling", f, pred, edge, pos, reason))
+        self.log("decoupling", f, pred, edge, pos, reason)
         self.vc.fleet.handed_over.discard(f)
-        self.vc.plans.own_dwell.discard(f)
-        self.vc.plans.stop_state.pop(f, None)
+        self.vc.plans.forget(f)
         self.vc.fleet.rebuild()
 
     def convoy_of(self, f: str) -> set[str]:
@@ -230,8 +231,7 @@ class Coupling:
             if st.stoppingPlaceID in points and points[st.stoppingPlaceID] > position_m
         ]
         self.vc.plans.stop_plan[vid] = self.vc.plans.plan(vid, self.vc.plans.stop_ids[vid])
-        self.vc.io.watch_leader(vid, LEADER_LOOKAHEAD_M)
-        self.vc.authority.leader_watch.add(vid)
+        self.vc.authority.watch_leader(vid)
         self.vc.fleet.enlist(vid)
         self.vc.fleet.follower_of[self.vc.fleet.predecessor_of[vid]] = vid
         self.vc.plans.remove_sumo_stops(vid)

@@ -404,7 +404,7 @@ class Fleet:
             for f in arrived & self.handed_over:
                 self.drop_follower(f)
             self.handed_over -= arrived
-            self.vc.authority.leader_watch -= arrived
+            self.vc.authority.forget(arrived)
         n_before = len(self.ids)
         for vid in departed:
             self.on_departed(vid)

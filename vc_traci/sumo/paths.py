@@ -145,16 +145,13 @@ class Paths:
                 _log.warning("%s could not take its predecessor's route: %s", f, err)
                 continue
             i = self.vc.fleet.row_of[f]
-            self.vc.coupling.coupling_events.append(
-                (
-                    self.vc.time_s,
-                    "route_taken",
-                    f,
-                    self.vc.fleet.predecessor_of[f],
-                    self.vc.readings.road(i),
-                    float(self.vc.readings.position[i]),
-                    "too late to part: takes its predecessor's route",
-                )
+            self.vc.coupling.log(
+                "route_taken",
+                f,
+                self.vc.fleet.predecessor_of[f],
+                self.vc.readings.road(i),
+                float(self.vc.readings.position[i]),
+                "too late to part: takes its predecessor's route",
             )
             taken.append(f)
         if taken:
@@ -258,20 +255,7 @@ class Paths:
             for f in (v, self.vc.fleet.follower_of.get(v)):
                 if f is not None:
                     self.vc.fleet.dirty.add(f)
-            if v in self.vc.plans.stop_ids:  # its remaining stops, on the new route
-                points = self.vc.plans.stop_points(v)
-                ahead = [
-                    (sid, d)
-                    for sid, d in self.vc.plans.stop_ids[v]
-                    if points.get(sid, -1) > self.vc.readings.position[i]
-                ]
-                if v in self.vc.fleet.handed_over:
-                    ahead = self.vc.plans.take_sumo_stops(
-                        v, ahead, points, float(self.vc.readings.position[i])
-                    )
-                self.vc.plans.stop_ids[v] = ahead
-                self.vc.plans.stop_plan[v] = self.vc.plans.plan(v, ahead)
-                self.vc.plans.stop_state.pop(v, None)
+            self.vc.plans.on_rerouted(v, float(self.vc.readings.position[i]))
             done = True
         if done:
             self.route_version += 1

@@ -28,6 +28,25 @@ class StopPlans:
         self.own_dwell: set[str] = set()
         self.stop_state: dict[str, tuple[int, float]] = {}
 
+    def on_rerouted(self, v: str, position_m: float) -> None:
+        """``v`` has a new route (its route data already follow it): its remaining stops are
+        those of the plan still ahead on it, plus the SUMO stops a follower's new route brought
+        (``take_sumo_stops``)."""
+        if v not in self.stop_ids:
+            return
+        points = self.stop_points(v)
+        ahead = [(sid, d) for sid, d in self.stop_ids[v] if points.get(sid, -1) > position_m]
+        if v in self.vc.fleet.handed_over:
+            ahead = self.take_sumo_stops(v, ahead, points, position_m)
+        self.stop_ids[v] = ahead
+        self.stop_plan[v] = self.plan(v, ahead)
+        self.stop_state.pop(v, None)
+
+    def forget(self, f: str) -> None:
+        """``f`` is no follower any more: its dwell rule and stopping state go."""
+        self.own_dwell.discard(f)
+        self.stop_state.pop(f, None)
+
     def on_followers(self) -> None:
         """The follower table changed: the stopping state follows it, where one is needed."""
         vc = self.vc
