@@ -52,6 +52,7 @@ def test_metro_line_fast_path_is_the_reference(tmp_path):
     """Through the delay episode (950-1020 s: the channel's queue) and the convoys' stops."""
     s = _assert_same(tmp_path, ROOT / "sumo_scenarios" / "metro_line", 1100.0)
     assert s["collisions"] == 0 and s["perf"]["follower_steps"] > 40_000
+    assert s["perf"]["fused_steps"] > 1000  # the fused step ran, and gave the same run
 
 
 def test_dynamic_circuit_fast_path_is_the_reference(tmp_path):
@@ -68,6 +69,10 @@ def test_dynamic_circuit_fast_path_is_the_reference(tmp_path):
     )
     s = _assert_same(tmp_path, folder, 1500.0)
     assert s["couplings"] > 10 and s["decouplings"] > 0
+    # The fused step handed steps back to the general path half-way, for both reasons, and
+    # the run is still the reference's.
+    assert s["perf"]["fused_steps"] > 1000
+    assert min(s["perf"]["fused_handed_back"].values()) > 0, s["perf"]["fused_handed_back"]
 
 
 ACCEL_CHILD = """

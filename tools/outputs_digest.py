@@ -40,7 +40,8 @@ print(json.dumps(r.summary))
 """
 TABLES = ("trajectory.csv", "stations.csv", "headways.csv", "passes.csv", "couplings.csv")
 MACHINE = ("wall_s", "realtime_factor", "provenance", "scenario")  # "scenario": its path
-MACHINE_PERF = ("membership_wall_s", "loop_wall_s")
+# (fused_*: which path ran a step, not what it computed.)
+MACHINE_PERF = ("membership_wall_s", "loop_wall_s", "fused_steps", "fused_handed_back")
 
 
 def scenarios(work: Path) -> dict[str, tuple[Path, str]]:

@@ -302,16 +302,22 @@ class T2TChannel:
                 MAX_PLAUSIBLE_ACCEL_MPS2,
             )
         ):
-            # As send() + receive() on that path: all due, the held packets are this step's.
-            self._all_due = True
-            if len(self._fresh_due) != self.n_links:
-                self._fresh_due = np.ones(self.n_links, dtype=bool)
-                self._not_stale = np.zeros(self.n_links, dtype=bool)
-            self._current_due = self._fresh_due
-            p, v, a, sent = self._held.copy()
-            return Received(p, v, a, sent, self._not_stale.copy())
+            return self.took_fresh()
         self.send(t_s, position_m, speed_mps, accel_mps2)
         return self.receive(t_s)
+
+    def took_fresh(self, held: np.ndarray | None = None) -> Received:
+        """After ``kernel.fresh_packets`` held every link's packet of this step: the state
+        ``send`` + ``receive`` leave on that path (all due, the held packets are this step's)
+        and what each follower holds (``held``: a copy of them made already)."""
+        self._all_due = True
+        if len(self._fresh_due) != self.n_links:
+            self._fresh_due = np.ones(self.n_links, dtype=bool)
+            self._not_stale = np.zeros(self.n_links, dtype=bool)
+        self._current_due = self._fresh_due
+        if held is None:
+            held = self._held.copy()
+        return Received(held[0], held[1], held[2], held[3], self._not_stale.copy())
 
     def receive(self, t_s: float) -> Received:
         """Deliver every packet due by ``t_s``; each follower keeps the freshest one."""

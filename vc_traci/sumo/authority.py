@@ -147,12 +147,10 @@ class Authority:
             self._pair_link = np.array([k for _, k in self._sig_pairs], dtype=np.int64)
             self._signal_names = signals
         if len(wanted) <= FEW_PAIRS:  # a few: plain Python costs less than array calls
-            wanted = wanted.tolist()
-            pairs = [self._sig_pairs[u] for u in wanted]
-            tls = list(dict.fromkeys(t for t, _ in pairs))  # a signal read once per step
-            state_of = dict(zip(tls, self.vc.io.signal_states(tls), strict=True))
-            for u, (t, k) in zip(wanted, pairs, strict=True):
-                red[u] = state_of[t][k] not in PROCEED_STATES
+            pairs, state = self._sig_pairs, self.vc.io.signal_state
+            for u in wanted.tolist():  # (a read has no effect: a signal may be read twice)
+                t, k = pairs[u]
+                red[u] = state(t)[k] not in PROCEED_STATES
             return red
         # Each signal read once; its state string's character at the pair's link, found in
         # all the states joined (one array lookup for every pair).
@@ -287,6 +285,11 @@ class Authority:
             out[j, k] = bool(rivals - convoy)
         return out
 
+    def speed_profile_arrays(self) -> tuple:
+        """The compiled speed limit's inputs that change only with the follower table."""
+        prof = self.speed_profile
+        return prof.starts_m, prof._ends, prof._limits_sq, prof.limits_mps, self._curve_decel
+
     def speed_limit(self, f_pos, f_v, authority) -> np.ndarray:
         """The speed limit of the step [m/s]: the track's, with the braking curve to every
         lower limit ahead (at SPEED_CURVE_FRACTION of SB, from where the train is after this
@@ -294,15 +297,15 @@ class Authority:
         keeps the track limit in force at each follower (``_track_limit``, for overspeed)."""
         b = self._curve_decel
         if self.vc.compiled:
-            prof = self.speed_profile
+            starts, ends, limits_sq, limits, _ = self.speed_profile_arrays()
             limit, self.track_limit = np.empty(len(f_pos)), np.empty(len(f_pos))
             kernel.speed_limits(
                 f_pos,
                 f_v,
-                prof.starts_m,
-                prof._ends,
-                prof._limits_sq,
-                prof.limits_mps,
+                starts,
+                ends,
+                limits_sq,
+                limits,
                 b,
                 self.vc.fleet.follower_max_speed,
                 authority,

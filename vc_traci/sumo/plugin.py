@@ -49,6 +49,7 @@ from . import vehicle_io
 from .authority import Authority
 from .coupling import COUPLING_COLUMNS, Coupling
 from .fleet import Fleet
+from .fused import FusedStep
 from .paths import Paths
 from .rail_rules import INVALID, TELEPORT_OPTIONS
 from .readings import Readings
@@ -165,6 +166,7 @@ class VirtualCouplingListener(StepListener):
         self.authority = Authority(self)
         self.coupling = Coupling(self)
         self.plans = StopPlans(self)
+        self.fused = FusedStep(self)
         self.fleet.rebuild()
 
     # --- the step -------------------------------------------------------------------------
@@ -198,13 +200,23 @@ class VirtualCouplingListener(StepListener):
             return True
         if paths.any_cross:
             paths.refresh_offsets()
+        if self.fused.applies():
+            self.fused.run()  # the same section in two compiled calls (``fused``)
+            return True
         self._override_foreign_commands()
         p_pos, p_v, p_a, _ = self.readings.predecessor_state()
         f_pos, f_v = self.readings.position[fleet.f_rows], self.readings.speed[fleet.f_rows]
+        stops = self.plans.stops
+        cap = None if stops is None else stops.update(self.time_s, f_pos, f_v)
+        self._control(f_pos, f_v, p_pos, p_v, p_a, cap)
+        return True
+
+    def _control(self, f_pos, f_v, p_pos, p_v, p_a, accel_cap_mps2) -> None:
+        """Movement authority, speed limit, the follower step and the commands (the general
+        path; ``fused`` runs the common case)."""
         # Movement authority: brake at SB to stop before its end (a speed limit of 0 there).
         authority = self.authority.movement_authority(f_pos, f_v, p_pos)
         limit = self.authority.speed_limit(f_pos, f_v, authority)
-        stops = self.plans.stops
         res = self.follower_step.step(
             self.time_s,
             f_pos,
@@ -213,12 +225,11 @@ class VirtualCouplingListener(StepListener):
             p_v,
             p_a,
             speed_limit_mps=limit,
-            accel_cap_mps2=None if stops is None else stops.update(self.time_s, f_pos, f_v),
+            accel_cap_mps2=accel_cap_mps2,
         )
-        self.follower_steps += len(fleet.followers)
+        self.follower_steps += len(self.fleet.followers)
         self._command(res.speed_next_mps)
         self.last_output, self.last_rx = res.out, res.rx
-        return True
 
     def _command(self, v_new: np.ndarray) -> None:
         """setSpeed holds until changed (speed mode 0 applies it exactly every step), so only a

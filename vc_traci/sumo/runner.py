@@ -492,6 +492,10 @@ def _finish(
         "realtime_factor": sim_s / wall_s if wall_s > 0 else None,
         "perf": {
             "follower_steps": listener.follower_steps,
+            # Steps whose control ran fused (``vc_traci.sumo.fused``), and those it handed
+            # to the general path half-way (by reason).
+            "fused_steps": listener.fused.steps,
+            "fused_handed_back": dict(listener.fused.handed_back),
             "membership_events": listener.membership_events,
             "membership_wall_s": listener.membership_wall_s,
             # The stepping loop alone [s] (wall_s also counts setting up and the outputs).

@@ -58,7 +58,7 @@ class GetterReader:
         )
         self._road, self._lane_pos = get("vehicle", "getRoadID"), get("vehicle", "getLanePosition")
         self._leader = get("vehicle", "getLeader")
-        self._tls_state = get("trafficlight", "getRedYellowGreenState")
+        self._tls_state = self.signal_state = get("trafficlight", "getRedYellowGreenState")
         self.set_speed = get("vehicle", "setSpeed")
         self._ids: list[str] = []
 
@@ -174,6 +174,9 @@ class SubscriptionReader:
         res = self.api.trafficlight.getAllSubscriptionResults()
         var = self.c.TL_RED_YELLOW_GREEN_STATE
         return [res[t][var] for t in tls]
+
+    def signal_state(self, tls: str) -> str:
+        return self.signal_states([tls])[0]
 
 
 def make_reader(api, io: str = "auto"):
