@@ -5,19 +5,20 @@ step. Real SUMO (libsumo), one child interpreter per run."""
 
 from pathlib import Path
 
+import pytest
 from conftest import run_python_json
 
 ROOT = Path(__file__).resolve().parents[1]
 METRO = ROOT / "sumo_scenarios" / "metro_line"
 
 CHILD = """
-import json, sys
+import importlib, json, sys
 import xml.etree.ElementTree as ET
-import libsumo as traci
 import vc_traci
 from vc_traci.sumo.connection import ensure_sumo_home, sumo_binary
 ensure_sumo_home()
-folder, out, kind = sys.argv[1:4]
+folder, out, kind, module, until = sys.argv[1:6]
+traci = importlib.import_module(module)  # libsumo, or traci (its socket: subscriptions)
 scenario = vc_traci.load_scenario(folder)
 traci.start([sumo_binary(), "-c", str(scenario.sumocfg), "--step-length", "0.1",
              "--time-to-teleport", "-1", "--no-step-log", "true", "--no-warnings", "true",
@@ -32,7 +33,7 @@ plans = {
     "command": [(400.0, "c01.1"), (401.0, "c01.1"), (560.0, "c01.2"), (1000.0, "c03.0")],
 }
 minimum, done = float("inf"), []
-while traci.simulation.getMinExpectedNumber() > 0 and traci.simulation.getTime() < 1500:
+while traci.simulation.getMinExpectedNumber() > 0 and traci.simulation.getTime() < float(until):
     traci.simulationStep()
     t = traci.simulation.getTime()
     for when, v in plans[kind]:
@@ -53,9 +54,14 @@ print(json.dumps({"done": done, "min_margin": minimum, "collisions": collisions,
 """
 
 
-def test_trains_removed_by_the_users_loop_leave_the_listener_cleanly(tmp_path):
-    r = run_python_json(CHILD, METRO, tmp_path, "remove", cwd=tmp_path)
-    assert r["done"] == ["c00.1", "c00.0", "c02.2"] and r["removed"] == 3
+@pytest.mark.parametrize("module", ["libsumo", "traci"])
+def test_trains_removed_by_the_users_loop_leave_the_listener_cleanly(tmp_path, module):
+    """Found when reading them fails (a getter raises, a subscription has no results); over
+    TraCI's socket (some 5 ms a step) only the first removal is run."""
+    until = 1500 if module == "libsumo" else 260
+    r = run_python_json(CHILD, METRO, tmp_path, "remove", module, until, cwd=tmp_path)
+    removed = ["c00.1", "c00.0", "c02.2"] if module == "libsumo" else ["c00.1"]
+    assert r["done"] == removed and r["removed"] == len(removed)
     assert r["collisions"] == 0 and r["min_margin"] >= -0.01
     # c00.1's follower c00.2 lost its predecessor mid-line: released to SUMO.
     released = [e for e in r["events"] if e[1] == "decoupling"]
@@ -69,7 +75,7 @@ def test_a_command_the_listener_did_not_send_is_counted_and_overridden(tmp_path)
     command again, changed or not. A command under speed mode 0 holds until replaced, so had
     one not been overridden it would be counted again at every later step: exactly 3 means all
     three were overridden at once. A leader's command is SUMO's business, not counted."""
-    r = run_python_json(CHILD, METRO, tmp_path, "command", cwd=tmp_path)
+    r = run_python_json(CHILD, METRO, tmp_path, "command", "libsumo", 1500, cwd=tmp_path)
     assert r["done"] == ["c01.1", "c01.1", "c01.2", "c03.0"]
     assert r["foreign"] == 3 and r["removed"] == 0
     assert r["collisions"] == 0

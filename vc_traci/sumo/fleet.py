@@ -356,16 +356,22 @@ class Fleet:
         sim = api.simulation
         arrived = set(sim.getArrivedIDList())
         departed = sim.getDepartedIDList()
-        # A vehicle removed between two steps (vehicle.remove from the user's loop) is in the
-        # arrived list of the step before, already read: SUMO's vehicle count tells.
-        leaving = sum(v in self._seq_of for v in arrived) if arrived else 0
-        if api.vehicle.getIDCount() != len(self.ids) - leaving + len(departed):
-            known = set(api.vehicle.getIDList())
-            removed = [v for v in self.ids if v not in known and v not in arrived]
-            self.removed_by_others += len(removed)
-            arrived.update(removed)
-        if not arrived and not departed:
-            return
+        if arrived or departed:
+            self._change(arrived, departed)
+
+    def remove_unknown(self) -> None:
+        """Some tracked vehicle is not known to SUMO any more: removed between two steps
+        (``vehicle.remove`` from the user's loop), it was in the arrived list of the step
+        before, already read. (Found when reading it fails: nothing is paid for it until then;
+        SUMO's vehicle count would cost an id list a step.)"""
+        known = set(self.vc.api.vehicle.getIDList())
+        removed = {v for v in self.ids if v not in known}
+        self.removed_by_others += len(removed)
+        if removed:
+            self._change(removed, [])
+
+    def _change(self, arrived: set[str], departed) -> None:
+        """The rows and the follower table after ``arrived`` left and ``departed`` came."""
         t0 = time.perf_counter()
         keep = None
         if arrived:

@@ -8,6 +8,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import kernels as rk
+from . import vehicle_io
 from .rail_rules import INVALID
 
 FEW_ROWS = 16  # accel_of: up to this many vehicles, SUMO's getters cost less than the arrays
@@ -33,10 +34,12 @@ class Readings:
         ``n_new`` came): last step's speeds in the new rows, NaN for the vehicles that came,
         and for all if the last read does not match the rows it had (``accel_of``)."""
         kept = len(self.vc.fleet.ids) - n_new
-        if keep is None and len(self.speed) == kept:
-            last = self.speed
-        elif keep is not None and len(self.speed) == len(keep):
-            last = self.speed[keep]
+        # (A second change in one step, a removal found by the read, applies to the first's.)
+        speed = self._speed_before if self._speed_before is not None else self.speed
+        if keep is None and len(speed) == kept:
+            last = speed
+        elif keep is not None and len(speed) == len(keep):
+            last = speed[keep]
         else:
             last = np.full(kept, np.nan)
         self._speed_before = np.concatenate([last, np.full(n_new, np.nan)])
@@ -45,6 +48,13 @@ class Readings:
         """Positions along the route and speeds of every tracked vehicle, this step; returns
         the routes read with them for ``Paths.note_routes``: (flags: bit 1 when a route index
         dropped, route ids, route indices)."""
+        try:
+            return self._read()
+        except vehicle_io.VehicleGone:  # removed by someone else since the last step
+            self.vc.fleet.remove_unknown()
+            return self._read()
+
+    def _read(self) -> tuple[int, list[str], np.ndarray]:
         every = self.vc.paths.routes_can_change or self._reads % ROUTE_CHECK_STEPS == 0
         self._reads += 1
         if every:

@@ -21,6 +21,10 @@ from itertools import repeat
 import numpy as np
 
 
+class VehicleGone(LookupError):
+    """A tracked vehicle is not known to SUMO any more (removed by another client)."""
+
+
 def constants(api):
     return api.constants if hasattr(api, "constants") else __import__("traci").constants
 
@@ -60,6 +64,7 @@ class GetterReader:
         self._leader = get("vehicle", "getLeader")
         self._tls_state = self.signal_state = get("trafficlight", "getRedYellowGreenState")
         self.set_speed = get("vehicle", "setSpeed")
+        self._unknown = api.TraCIException
         self._ids: list[str] = []
 
     def track(self, vid: str) -> None:
@@ -76,7 +81,10 @@ class GetterReader:
         only of ``route_ids_of`` (a subset of ``ids``, in their order) where given."""
         self._ids = ids
         n = len(ids)
-        speed = np.fromiter(map(self._speed, ids), float, n)
+        try:
+            speed = np.fromiter(map(self._speed, ids), float, n)
+        except self._unknown as err:  # (the first read of the step: the others succeed)
+            raise VehicleGone(str(err)) from err
         distance = np.fromiter(map(self._distance, ids), float, n)
         some = ids if route_ids_of is None else route_ids_of
         route_ids = list(map(self._route_id, some))
@@ -141,7 +149,10 @@ class SubscriptionReader:
     def read(self, ids: list[str], route_ids_of=None):
         res = self.api.vehicle.getAllSubscriptionResults()
         c = self.c
-        rows = self.rows = [res[v] for v in ids]
+        try:
+            rows = self.rows = [res[v] for v in ids]
+        except KeyError as err:  # no results: the vehicle is gone
+            raise VehicleGone(str(err)) from err
         n = len(rows)
         speed = np.fromiter((r[c.VAR_SPEED] for r in rows), float, n)
         distance = np.fromiter((r[c.VAR_DISTANCE] for r in rows), float, n)
