@@ -247,8 +247,10 @@ class Fleet:
         new = set(added)
         dirty = [f for f in self.dirty if f in self._follower_set and f not in new]
         self.dirty = set()
-        for f in dirty:
-            _set_row(cols, self.followers.index(f), self._follower_row(f))
+        if dirty:
+            index = {f: j for j, f in enumerate(self.followers)}
+            for f in dirty:
+                _set_row(cols, index[f], self._follower_row(f))
         if added:
             _append_rows(cols, [self._follower_row(f) for f in added])
         self.vc.authority.watch_leaders(self.followers, self._follower_set)
@@ -311,7 +313,7 @@ class Fleet:
         self.f_rows = self.rows_of_seq(cols["f_seq"])
         self.p_rows = self.rows_of_seq(cols["p_seq"])
         self.all_real = bool(np.all(self.p_rows >= 0)) and len(self.ids) > 0
-        self.pred_list = [self.ids[r] for r in self.p_rows.tolist()] if self.all_real else []
+        self._pred_list = None  # (``pred_list``, made when asked)
         # The predecessor's index among the followers (-1: it is not one).
         inverse = np.full(len(self.ids) + 1, -1, dtype=int)
         inverse[self.f_rows] = np.arange(n)
@@ -329,6 +331,15 @@ class Fleet:
         self.pred_emergency_brake = cols["pred_eb"]
         self.vc.followers_changed(cols)
         self.membership_version += 1
+
+    @property
+    def pred_list(self) -> list[str]:
+        """Every follower's predecessor id, in follower order, where all are on the network
+        (else empty)."""
+        if self._pred_list is None:
+            ids = self.ids
+            self._pred_list = [ids[r] for r in self.p_rows.tolist()] if self.all_real else []
+        return self._pred_list
 
     def rows_of_seq(self, seq: np.ndarray) -> np.ndarray:
         """Rows of the tracked vehicles with departure numbers ``seq`` (-1: not tracked)."""

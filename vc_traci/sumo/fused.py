@@ -41,6 +41,10 @@ class FusedStep:
         # Steps handed to the general path half-way: a contested merge signal, an
         # implausible packet.
         self.handed_back = {"contested_signal": 0, "implausible_packet": 0}
+        # The recorder's figures of the step (``VirtualCouplingListener.step_extremes``).
+        self._extremes = np.zeros(4)
+        self.extremes: tuple | None = None
+        self.extremes_time_s = -np.inf
 
     def applies(self) -> bool:
         """Can this step run fused? (Else the general path runs it.)"""
@@ -141,6 +145,7 @@ class FusedStep:
             _NONE_B if resend is None else resend,
             resend is not None,
             changed,
+            self._extremes,
         )
         if code != rk.FUSED_OK:  # the general path, from what is computed already
             reason = "contested_signal" if code == rk.FUSED_CONTESTED else "implausible_packet"
@@ -148,6 +153,9 @@ class FusedStep:
             vc._control(f_pos, f_v, block[rk.P_POS], block[rk.P_V], p_a, cap)
             return
         self.steps += 1
+        low, any_low, high, any_high = self._extremes.tolist()
+        self.extremes = (low, any_low != 0.0, high, any_high != 0.0)
+        self.extremes_time_s = vc.time_s
         vc._resend.clear()
         authority.track_limit = block[rk.TRACK_LIMIT]
         out = block[rk.OUT :]

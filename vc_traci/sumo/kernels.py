@@ -96,6 +96,15 @@ def station_step(
     return flagged
 
 
+def extreme(values: np.ndarray, largest: bool):
+    """(min or max over the non-NaN values, whether there is one)."""
+    if AVAILABLE:
+        return finite_extreme(np.asarray(values, dtype=float), largest)
+    if not values.size or np.isnan(values).all():
+        return 0.0, False
+    return (np.nanmax(values) if largest else np.nanmin(values)), True
+
+
 @jit
 def finite_extreme(values, largest):
     """(the least, or with ``largest`` the greatest, non-NaN value, whether there is one)."""
@@ -146,7 +155,7 @@ def _warm_up_fused() -> None:
         0.0, block, 0, grid, pairs, grid_b, grid_b, grid_b, flag, 1.0, flag, flag, one, 1.0,
         True, one, 1.0, 1.0, grid, grid, grid, grid, one, one, 0.1, np.zeros((4, 1)),
         np.zeros((4, 1)), 1e9, 300.0, 50.0, one, True, np.ones((11, 1)), np.ones(5), 0, 0, 0,
-        one.copy(), np.zeros(3), flag, one.copy(), flag, True, rows.copy(),
+        one.copy(), np.zeros(3), flag, one.copy(), flag, True, rows.copy(), np.zeros(4),
     )  # fmt: skip
 
 
@@ -301,12 +310,16 @@ def follower_control(
     resend,
     has_resend,
     changed,
+    extremes,
 ):
     """Second half: the movement authority (``Authority.movement_authority``), the speed
     limit (``speed_limits``), the channel's fresh packets (``fresh_packets``), the control
     step (``control_step``) and the changed commands (``_command``: the followers whose new
     speed differs from the one sent, or must be sent again, and is a number; ``sent_mps``
-    updated). Returns (code, infeasible followers, changed commands): FUSED_CONTESTED (a red
+    updated), and what the recorder takes of them (``extremes``: the least RBD margin, 1 if
+    any, the greatest overspeed, 1 if any, as ``finite_extreme`` of the listener's
+    ``rbd_margins`` and ``overspeed_mps``). Returns (code, infeasible followers, changed
+    commands): FUSED_CONTESTED (a red
     merge signal behind a leader) and FUSED_IMPLAUSIBLE (a packet the channel must drop)
     return before anything outside ``block`` changed, for the general path to take over."""
     n = block.shape[1]
@@ -384,6 +397,21 @@ def follower_control(
         out,
         ride,
     )
+    low, high = np.inf, -np.inf
+    any_low = any_high = False
+    deviation, track = out[6], block[TRACK_LIMIT]
+    for j in range(n):
+        d = deviation[j]
+        if d == d:
+            any_low = True
+            if d < low:
+                low = d
+        over = f_v[j] - track[j]
+        if over == over:
+            any_high = True
+            if over > high:
+                high = over
+    extremes[0], extremes[1], extremes[2], extremes[3] = low, any_low, high, any_high
     v_next = out[8]
     n_changed = 0
     for j in range(n):

@@ -45,7 +45,7 @@ from ..control.channel import DelayEpisode, DelayEpisodes, T2TChannel
 from ..control.controller import ControlOutput, FollowerController
 from ..control.follower_step import FollowerStep
 from ..errors import ConfigError
-from . import vehicle_io
+from . import kernels, vehicle_io
 from .authority import Authority
 from .coupling import COUPLING_COLUMNS, Coupling
 from .fleet import Fleet
@@ -326,6 +326,16 @@ class VirtualCouplingListener(StepListener):
         if limit is not None and len(limit) == len(f):
             return speed[f] - limit  # computed by the step, at these positions
         return speed[f] - self.authority.speed_profile.limit_at(self.readings.position[f])
+
+    def step_extremes(self) -> tuple[float, bool, float, bool]:
+        """(least RBD margin [m], whether there is one, greatest overspeed [m/s], whether there
+        is one) over this step's followers: of ``rbd_margins`` and ``overspeed_mps``, computed
+        by the fused step where it ran."""
+        if self.fused.extremes_time_s == self.time_s:
+            return self.fused.extremes
+        low, any_low = kernels.extreme(self.rbd_margins(), False)
+        high, any_high = kernels.extreme(self.overspeed_mps(), True)
+        return low, any_low, high, any_high
 
     def rbd_margins(self) -> np.ndarray:
         """True gap - safe gap (5) [m] of every follower whose predecessor is on the network."""

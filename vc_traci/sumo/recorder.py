@@ -43,15 +43,6 @@ PLATFORM_TOLERANCE_M = 1.0
 CREEP_M = 0.5  # a dwelling train that moves less than this has not left its stop
 
 
-def _extreme(values: np.ndarray, largest: bool):
-    """(min or max over the non-NaN values, whether there is one)."""
-    if rk.AVAILABLE:
-        return rk.finite_extreme(np.asarray(values, dtype=float), largest)
-    if not values.size or np.isnan(values).all():
-        return 0.0, False
-    return (np.nanmax(values) if largest else np.nanmin(values)), True
-
-
 def _valid(values: np.ndarray) -> np.ndarray:
     """SUMO's invalid value (a vehicle in transit) as NaN: it never reaches an output."""
     return np.where(values == INVALID, np.nan, values)
@@ -212,14 +203,13 @@ class RunRecorder:
             self._follow_rows()
         t = vc.time_s
         if vc.control and vc.followers:
-            low, found = _extreme(vc.rbd_margins(), False)
-            if found:
+            low, any_low, high, any_high = vc.step_extremes()
+            if any_low:
                 low = float(low)
                 self.min_margin = min(self.min_margin, low)
                 if low < -vc.scenario.controller.d0_m or self._overlapping:
                     self._count_overlaps()
-            high, found = _extreme(vc.overspeed_mps(), True)
-            if found:
+            if any_high:
                 self.max_overspeed = max(self.max_overspeed, float(high))
         n = len(self._ids)
         if n:
