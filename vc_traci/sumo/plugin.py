@@ -27,6 +27,9 @@ Each step, after SUMO has moved, the listener runs its parts in a fixed order (`
 7. commands: the new speed by ``setSpeed`` under speed mode 0 (every check off: SUMO then
    applies exactly the commanded speed in the next step), sent only when it changed.
 
+Steps 5-7 run as ``fused`` (:mod:`.fused`: two compiled calls) in the common step, and as the
+parts' own methods (``_control``) otherwise; both compute the same.
+
 Leaders stay with SUMO (Rail model, stops, signals). A follower whose predecessor has left the
 network follows a virtual stopped train just beyond the end of its route, so it runs out and
 leaves too.
