@@ -275,3 +275,20 @@ def test_interrupt_writes_partial_json_exit_130(tmp_path, sig):
     assert len(traj) == partial["rows"]["trajectory"]
     assert traj["time"].max() >= partial["sim_s"] - 1.0
     assert not traj.duplicated(["time", "train"]).any()
+
+
+def test_progress_bar_survives_a_run_longer_than_expected():
+    """A run that goes on past the expected end (a train held longer than the timetable
+    says) raises the bar's total instead of crashing tqdm's format (seen on a merge race)."""
+    import io
+
+    from vc_traci.sumo import runner
+
+    out = io.StringIO()
+    bar = runner._progress(100.0, True, out)
+    last = 0.0
+    for now in (50.0, 100.0, 110.0, 150.0):
+        last = runner._advance(bar, now, last)
+    bar.close()
+    assert bar.n == 150.0 and bar.total >= 150.0
+    assert "150/" in out.getvalue()

@@ -385,8 +385,7 @@ def _simulate(scenario, out_dir, args, vc, gui, progress, stop, tidy, convoy_of,
                     ended = "deadlock"
                 now = listener.time_s
                 if bar is not None and now - last >= 10.0:
-                    bar.update(now - last)
-                    last = now
+                    last = _advance(bar, now, last)
             sim_s = api.simulation.getTime()
             listener.loop_wall_s = time.perf_counter() - loop0
             if bar is not None:
@@ -525,6 +524,15 @@ def _finish(
         figures = run_plots.plot_run(out_dir, summary)
     atomic.write_json(out_dir / "summary.json", summary)
     return RunResult(out_dir, summary, recorder, figures)
+
+
+def _advance(bar, now_s: float, last_s: float) -> float:
+    """Move the progress bar to ``now_s``; a run that goes on past the expected end raises the
+    total first (tqdm would drop it, and the total's format with it). Returns ``now_s``."""
+    if bar.total and now_s > bar.total:
+        bar.total = float(round(now_s + 10.0))
+    bar.update(now_s - last_s)
+    return now_s
 
 
 def _progress(total, enabled: bool, stream=None):
