@@ -24,6 +24,7 @@ from .rail_rules import (
 )
 
 OPENING_ZONE_M = 1500.0  # before a release the follower opens the gap to SUMO's own following
+JUNCTION_LOOKAHEAD_M = 1000.0
 FEW_PAIRS = 32  # signal_red_pairs: up to this many pairs, a Python loop (measured faster)
 
 
@@ -49,6 +50,11 @@ class Authority:
         self._leads_followers: list[str] = []
         self._leader_of: dict | None = {}
         self.track_limit = None
+        self.jn_coord, self.jn_any, self._jn_step = np.zeros((0, 1)), False, None
+        self._yielding: set[str] = set()  # followers giving way at a junction, last step
+        # Follower-steps that crossed an unsignalled junction before a foe with right of way,
+        # too close to it to stop at SB (``junction_authority``).
+        self.junction_commits = 0
 
     def pair_indices(self, signals) -> list[int]:
         """The index of each (signal, link) pair of a route's ``signals``; a new signal is
@@ -96,6 +102,9 @@ class Authority:
             cols["sig_merge"],
         )
         self.track_limit = None
+        self.jn_coord = cols["jn_coord"]  # stop lines before unsignalled conflicts [m]
+        self.jn_any = bool(np.isfinite(self.jn_coord).any())
+        self._jn_step = None  # (time, result) of this step's junction_authority
         self._sig_work = None  # candidate / passed masks of the compiled authority, reused
         # Only signals within the braking reach at maximum speed can bind a step [m].
         b = self._curve_decel = SPEED_CURVE_FRACTION * params.service_brake
@@ -115,6 +124,9 @@ class Authority:
         if other.any():
             d0 = self.vc.scenario.controller.d0_m
             authority = np.where(other, np.minimum(authority, gap - d0), authority)
+        junction = self.junction_authority(f_pos, f_v)
+        if junction is not None:
+            authority = np.minimum(authority, junction)
         # (No release point: no follower is in an opening zone.)
         opening = (
             coupled & (f_pos >= self.vc.paths.release_at - OPENING_ZONE_M)
@@ -126,6 +138,74 @@ class Authority:
             room = gap - SUMO_RAIL_FOLLOW_MARGIN_M - STOP_LINE_M
             authority = np.where(opening, np.minimum(authority, room), authority)
         return authority
+
+    def junction_authority(self, f_pos, f_v) -> np.ndarray | None:
+        """Distance [m] to the stop line of each follower's next unsignalled junction where it
+        must give way (+inf elsewhere), or None when no follower must.
+
+        A junction no rail signal controls is a merge or crossing at a ``priority`` node
+        (``RouteGeometry.conflict_vias``). Within its braking reach of one, a follower asks
+        SUMO for the foes approaching it (``getJunctionFoes``) and gives way, as SUMO's
+        junction logic says, to each train outside its own convoy that it must respond to;
+        where both must respond to each other, to the nearer one. A follower that can no
+        longer stop before the stop line at SB goes on (it would stop inside the junction),
+        counted in ``junction_commits``. docs/coupling.md gives the argument."""
+        if not self.jn_any:
+            return None
+        t = self.vc.time_s
+        if self._jn_step is not None and self._jn_step[0] == t:
+            return self._jn_step[1]
+        rel = self.jn_coord - f_pos[:, None]
+        near = np.flatnonzero(((rel > 0.0) & (rel < JUNCTION_LOOKAHEAD_M)).any(axis=1))
+        result, yielding = None, set()
+        fol, dt = self.vc.fleet.followers, self.vc.dt_s
+        sb = self.vc.fleet.follower_params.service_brake
+        geometry, occupancy = self.vc.geometry, self.vc.api.lane.getLastStepOccupancy
+        for j in near.tolist():
+            f = fol[j]
+            ahead = rel[j][rel[j] > 0.0]
+            convoy = self.vc.coupling.convoy_of(f)
+            # Rooms [m] to the stop lines where it must give way: before a junction whose
+            # crossing lanes a train still occupies (a foe's rear is in no foe list), and
+            # before each conflict with a foe it must respond to.
+            rooms = []
+            info = self.vc.fleet.route_info[f]
+            jn, vias = info.get("junctions", ()), info.get("junction_vias", ())
+            for coord, via in zip(jn, vias, strict=True):
+                if 0.0 < coord - f_pos[j] < JUNCTION_LOOKAHEAD_M and any(
+                    occupancy(lane) > 0.0 for lane in geometry.foe_lanes.get(via, ())
+                ):
+                    rooms.append(coord - f_pos[j] - STOP_LINE_M)
+            for foe in self.vc.io.junction_foes(f, JUNCTION_LOOKAHEAD_M):
+                foe_id, ego_dist, foe_dist, ego_must, foe_must = (
+                    foe[0],
+                    foe[1],
+                    foe[2],
+                    foe[7],
+                    foe[8],
+                )
+                if foe_id in convoy or not ego_must or (foe_must and foe_dist > ego_dist):
+                    continue
+                # The junction of this conflict: the last stop line before its point.
+                before = ahead[ahead <= ego_dist + 1e-6]
+                rooms.append((before.max() if len(before) else ahead.min()) - STOP_LINE_M)
+            stop_at = None
+            for room in rooms:
+                v = float(f_v[j])
+                # (Once giving way it keeps giving way: braking to the stop line, it is
+                # always about its braking distance from it.)
+                if f not in self._yielding and room < v * dt + v * v / (2.0 * float(sb[j])):
+                    self.junction_commits += 1
+                    continue
+                stop_at = room if stop_at is None else min(stop_at, room)
+            if stop_at is not None:
+                if result is None:
+                    result = np.full(len(fol), np.inf)
+                result[j] = stop_at
+                yielding.add(f)
+        self._yielding = yielding
+        self._jn_step = (t, result)
+        return result
 
     def _signal_red(self, candidates: np.ndarray) -> np.ndarray:
         """Per distinct (signal, link) pair: does it stop a train now? (plus a False pad).

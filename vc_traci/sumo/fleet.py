@@ -68,6 +68,7 @@ FOLLOWER_COLUMNS = {
     "sig_coord": (float, np.inf),
     "sig_pair": (np.int64, -1),
     "sig_merge": (bool, False),
+    "jn_coord": (float, np.inf),  # stop lines before unsignalled conflicts (routes.py)
 }
 
 
@@ -293,6 +294,7 @@ class Fleet:
             "sig_coord": [c for c, _, _ in signals],
             "sig_pair": pairs,
             "sig_merge": [(t, int(k)) in merges for _, t, k in signals],
+            "jn_coord": info.get("junctions", []),
         }
         for name in train.TrainArrays._fields:
             row[name] = getattr(ft, name)

@@ -102,6 +102,7 @@ class FusedStep:
             p_rows = fleet.p_rows[rows]
             p_a[rows] = vc.io.accel([fleet.ids[r] for r in p_rows.tolist()], p_rows)
         red = authority.signal_red_pairs(np.flatnonzero(need[:-1])) if count > 0 else _NONE_B
+        junction = authority.junction_authority(f_pos, f_v)
         stops = vc.plans.stops
         cap = None if stops is None else stops.update(vc.time_s, f_pos, f_v)
         resend = None
@@ -124,6 +125,8 @@ class FusedStep:
             coupled,
             gap,
             table.d0_m,
+            _NONE_F if junction is None else junction,
+            junction is not None,
             paths.any_release,
             paths.release_at,
             OPENING_ZONE_M,

@@ -153,7 +153,7 @@ def _warm_up_fused() -> None:
     )  # fmt: skip
     follower_control(
         0.0, block, 0, grid, pairs, grid_b, grid_b, grid_b, flag, 1.0, flag, flag, one, 1.0,
-        True, one, 1.0, 1.0, grid, grid, grid, grid, one, one, 0.1, np.zeros((4, 1)),
+        one, True, True, one, 1.0, 1.0, grid, grid, grid, grid, one, one, 0.1, np.zeros((4, 1)),
         np.zeros((4, 1)), 1e9, 300.0, 50.0, one, True, np.ones((11, 1)), np.ones(5), 0, 0, 0,
         one.copy(), np.zeros(3), flag, one.copy(), flag, True, rows.copy(), np.zeros(4),
     )  # fmt: skip
@@ -280,6 +280,8 @@ def follower_control(
     coupled,
     gap_m,
     d0_m,
+    junction_m,
+    has_junction,
     any_release,
     release_at_m,
     opening_zone_m,
@@ -334,6 +336,9 @@ def follower_control(
     for j in range(n):
         if other[j]:
             auth[j] = _min(auth[j], gap_m[j] - d0_m)
+    if has_junction:
+        for j in range(n):
+            auth[j] = _min(auth[j], junction_m[j])
     if any_release:
         for j in range(n):
             if coupled[j] and f_pos[j] >= release_at_m[j] - opening_zone_m:

@@ -27,6 +27,7 @@ class RouteGeometry:
         self.merge_signals = {
             sig for (i, o), sig in self.signal_of.items() if len(into.get(o, ())) > 1
         }
+        self.conflict_vias = self._unsignalled_conflicts()
         # Stopping places by edge: (stop id, start pos, end pos) on its lane.
         self._stops_on: dict[str, list[tuple[str, float, float]]] = {}
         for sid in api.busstop.getIDList():
@@ -34,6 +35,35 @@ class RouteGeometry:
             self._stops_on.setdefault(edge, []).append(
                 (sid, api.busstop.getStartPos(sid), api.busstop.getEndPos(sid))
             )
+
+    def _unsignalled_conflicts(self) -> set[str]:
+        """The junction lanes that no rail signal controls and that a train from another lane
+        may occupy at the same time (a merge or a crossing at a ``priority`` node; not a
+        split, whose branches SUMO lists as foes of each other from one lane)."""
+        lanes = self.api.lane
+        came_from: dict[str, str] = {}  # first junction lane of a link -> its incoming lane
+        controlled = set(self.signal_of)
+        candidates = []
+        for lane in lanes.getIDList():
+            if lane.startswith(":"):
+                continue
+            for link in lanes.getLinks(lane):
+                via = link[4]
+                if via.startswith(":"):
+                    came_from[via] = lane
+                    if (lane, link[0]) not in controlled:
+                        candidates.append(via)
+        # The junction lanes a foe occupies while it crosses (its rear included: occupancy).
+        self.foe_lanes: dict[str, tuple[str, ...]] = {}
+        for via in candidates:
+            foes = tuple(
+                foe
+                for foe in lanes.getInternalFoes(via)
+                if came_from.get(foe, came_from[via]) != came_from[via]
+            )
+            if foes:
+                self.foe_lanes[via] = foes
+        return set(self.foe_lanes)
 
     def _via_lanes(self, lane: str, next_edge: str) -> list[tuple[float, float]]:
         """(length [m], speed limit [m/s]) of the internal junction lanes from ``lane`` into
@@ -53,6 +83,13 @@ class RouteGeometry:
             return out
         return []
 
+    def _first_via(self, lane: str, next_edge: str) -> str:
+        """The first junction lane of the link from ``lane`` into ``next_edge`` ("" if none)."""
+        for link in self.api.lane.getLinks(lane):
+            if self.api.lane.getEdgeID(link[0]) == next_edge:
+                return link[4]
+        return ""
+
     def station_positions(self) -> dict[str, float]:
         """Station id -> platform end coordinate on the first route seen that serves it [m]."""
         positions: dict[str, float] = {}
@@ -65,7 +102,9 @@ class RouteGeometry:
         """{'index_start': [s of the i-th edge], 'end': s_end,
         'stations': [(id, s_start, s_end)],
         'limits': [(s, speed limit [m/s]) where the limit changes],
-        'signals': [(stop line s, signal id, link index)], 'edges': edges,
+        'signals': [(stop line s, signal id, link index)],
+        'junctions': [stop line s before an unsignalled conflict],
+        'junction_vias': [the junction lane each of those leads into], 'edges': edges,
         'repeats': whether the route passes an edge twice (a loop: two trains on it may be
         laps apart in its coordinates while one is right behind the other on the track)}."""
         if edges in self._cache:
@@ -79,6 +118,8 @@ class RouteGeometry:
 
         index_starts: list[float] = []  # start of the i-th edge of the route
         signals: list[tuple[float, str, int]] = []  # (stop line [m], signal id, link index)
+        junctions: list[float] = []  # stop lines before unsignalled conflicts [m]
+        junction_vias: list[str] = []  # ... and the junction lane each leads into
         for i, edge in enumerate(edges):
             index_starts.append(s)
             lane = f"{edge}_0"
@@ -88,6 +129,11 @@ class RouteGeometry:
                 sig = self.signal_of.get((lane, f"{edges[i + 1]}_0"))
                 if sig is not None:
                     signals.append((s, *sig))
+                elif self.conflict_vias:
+                    via = self._first_via(lane, edges[i + 1])
+                    if via in self.conflict_vias:
+                        junctions.append(s)
+                        junction_vias.append(via)
                 for length, limit in self._via_lanes(lane, edges[i + 1]):
                     limit_from(s, limit)
                     s += length
@@ -106,6 +152,8 @@ class RouteGeometry:
             "stations": stations,
             "limits": limits,
             "signals": signals,
+            "junctions": junctions,
+            "junction_vias": junction_vias,
             "edges": edges,
             "repeats": len(set(edges)) < len(edges),
         }
@@ -124,6 +172,8 @@ def shifted(info: dict, delta_m: float) -> dict:
         "stations": [(sid, a + delta_m, b + delta_m) for sid, a, b in info["stations"]],
         "limits": [(x + delta_m, v) for x, v in info["limits"]],
         "signals": [(x + delta_m, tls, k) for x, tls, k in info["signals"]],
+        "junctions": [x + delta_m for x in info["junctions"]],
+        "junction_vias": info["junction_vias"],
         "edges": info["edges"],
         "repeats": info["repeats"],
     }

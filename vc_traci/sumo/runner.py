@@ -473,6 +473,9 @@ def _finish(
         if vc and recorder.max_overspeed > -float("inf")
         else None,
         "infeasible_steps": listener.infeasible_steps,
+        # Follower-steps that went on into an unsignalled junction before a foe with right of
+        # way, too close to stop at SB (docs/coupling.md).
+        "junction_commits": listener.authority.junction_commits if vc else None,
         # Commands on followers that the listener did not send (a user's loop), overridden;
         # vehicles removed by someone else. Both 0 in a run of ``run``.
         "foreign_commands_overridden": listener.foreign_commands,

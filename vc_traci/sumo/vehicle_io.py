@@ -62,6 +62,7 @@ class GetterReader:
         )
         self._road, self._lane_pos = get("vehicle", "getRoadID"), get("vehicle", "getLanePosition")
         self._leader = get("vehicle", "getLeader")
+        self.junction_foes = get("vehicle", "getJunctionFoes")
         self._tls_state = self.signal_state = get("trafficlight", "getRedYellowGreenState")
         self.set_speed = get("vehicle", "setSpeed")
         self._unknown = api.TraCIException
@@ -145,6 +146,9 @@ class SubscriptionReader:
 
     def watch_signal(self, tls: str) -> None:
         self.api.trafficlight.subscribe(tls, [self.c.TL_RED_YELLOW_GREEN_STATE])
+
+    def junction_foes(self, vid: str, distance_m: float) -> list:
+        return self.api.vehicle.getJunctionFoes(vid, distance_m)
 
     def read(self, ids: list[str], route_ids_of=None):
         res = self.api.vehicle.getAllSubscriptionResults()

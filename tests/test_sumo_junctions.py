@@ -1,0 +1,81 @@
+"""Right of way at a junction no signal protects (``tools/make_merge.py``): a static convoy on
+the minor branch B races a SUMO-driven train X on the major branch A to the priority node M.
+
+SUMO alone collides there at most timings (its rail junction logic lets long trains reach the
+junction too late to stop). Under VC no collision involves a follower: followers give way to
+X at the stop line while X approaches or still occupies the junction. What is left are the
+collisions between the two SUMO-driven trains (the convoy's leader and X), the same as SUMO
+alone has. Real SUMO (libsumo), one child interpreter per run."""
+
+from __future__ import annotations
+
+import filecmp
+import sys
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import pytest
+from conftest import run_python_json
+
+ROOT = Path(__file__).resolve().parents[1]
+FOLLOWERS = {"B1", "B2"}
+
+CHILD = """
+import json, sys
+from vc_traci.config import load_scenario
+from vc_traci.sumo.runner import run_scenario
+folder, out, vc, path = sys.argv[1:5]
+fast = path == "fast"
+r = run_scenario(load_scenario(folder), out, vc=vc == "vc", progress=False, round_csv=False,
+                 output_format="csv",
+                 listener_options={"io": "getters" if fast else "subscriptions",
+                                   "compiled": fast, "resend_every_step": not fast})
+print(json.dumps(r.summary))
+"""
+
+
+def _merge(tmp_path, x_depart_s):
+    sys.path.insert(0, str(ROOT / "tools"))
+    try:
+        from make_merge import write_merge
+    finally:
+        sys.path.remove(str(ROOT / "tools"))
+    return write_merge(tmp_path / f"merge_{x_depart_s:g}", x_depart_s=x_depart_s)
+
+
+def _collisions(out: Path) -> list[tuple[str, str]]:
+    root = ET.parse(out / "sumo" / "collisions.xml").getroot()
+    return [(c.get("collider"), c.get("victim")) for c in root.iter("collision")]
+
+
+def _run(folder, out, vc=True, path="fast"):
+    return run_python_json(CHILD, folder, out, "vc" if vc else "novc", path, cwd=ROOT)
+
+
+@pytest.mark.parametrize("x_depart_s", [4.0, 10.0, 14.0])
+def test_no_collision_involves_a_follower_at_an_unsignalled_merge(tmp_path, x_depart_s):
+    """x = 4 s: X meets the convoy's leader B0 (SUMO's collision, under VC and alone);
+    10 s: SUMO alone lets B1 into X; 14 s: X reaches M just as B1 would (B1 gives way)."""
+    folder = _merge(tmp_path, x_depart_s)
+    s = _run(folder, tmp_path / "vc")
+    alone = _run(folder, tmp_path / "alone", vc=False)
+    with_vc, without = _collisions(tmp_path / "vc"), _collisions(tmp_path / "alone")
+    assert not [c for c in with_vc if FOLLOWERS & set(c)], with_vc
+    # Nothing new: every collision under VC is one SUMO alone has between its own trains.
+    assert set(with_vc) <= set(without), (with_vc, without)
+    assert s["collisions"] == len(with_vc) and alone["collisions"] == len(without)
+    assert s["follower_eb_steps"] == 0 and s["junction_commits"] == 0
+    assert s["ended"] == "no_vehicles"
+    if x_depart_s >= 10.0:
+        assert not with_vc and [c for c in without if "B1" in c], without
+
+
+def test_giving_way_runs_the_same_on_the_fast_and_reference_paths(tmp_path):
+    """The junction rule in the fused step and in the numpy reference path: the same run."""
+    folder = _merge(tmp_path, 14.0)
+    fast, ref = _run(folder, tmp_path / "fast"), _run(folder, tmp_path / "ref", path="ref")
+    for name in ("trajectory.csv", "stations.csv", "passes.csv", "couplings.csv"):
+        assert filecmp.cmp(tmp_path / "fast" / name, tmp_path / "ref" / name, shallow=False)
+    for key in ("collisions", "min_rbd_margin_m", "junction_commits", "follower_eb_steps"):
+        assert fast[key] == ref[key], key
+    assert fast["perf"]["fused_steps"] > 1000
