@@ -191,19 +191,9 @@ class FollowerStep:
         ctrl = self.controller
         key = ctrl.version
         if self._static is None or self._static[0] != key:
-            p, f = ctrl.params, ctrl.followers
+            p = ctrl.params
             args = (
-                f.mass_kg,
-                f.davis_c0,
-                f.davis_c1,
-                f.davis_c2,
-                f.service_brake,
-                f.emergency_brake,
-                f.max_brake,
-                ctrl.force_min_n,
-                ctrl.force_max_n,
-                ctrl.pred_length_m,
-                ctrl.pred_emergency_brake,
+                *kernel_follower_arrays(ctrl),
                 float(p.d0_m),
                 float(p.eps_c_s),
                 kernel.KIND_CODES[p.class_k.kind],
@@ -215,6 +205,26 @@ class FollowerStep:
             )
             self._static = (key, args)
         return self._static[1]
+
+
+def kernel_follower_arrays(ctrl: FollowerController) -> tuple:
+    """The per-follower arrays :func:`vc_traci.control.kernel.control_step` takes, in its
+    order: mass, Davis C0-C2, SB, EB, B, the force limits (3), the predecessor's length and
+    EB."""
+    f = ctrl.followers
+    return (
+        f.mass_kg,
+        f.davis_c0,
+        f.davis_c1,
+        f.davis_c2,
+        f.service_brake,
+        f.emergency_brake,
+        f.max_brake,
+        ctrl.force_min_n,
+        ctrl.force_max_n,
+        ctrl.pred_length_m,
+        ctrl.pred_emergency_brake,
+    )
 
 
 _EMPTY = np.zeros(1)  # placeholder for an absent per-follower input (never read)

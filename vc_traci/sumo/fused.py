@@ -20,6 +20,7 @@ import numpy as np
 from ..control import channel as t2t
 from ..control import kernel
 from ..control.controller import ControlOutput
+from ..control.follower_step import kernel_follower_arrays
 from . import kernels as rk
 from .authority import OPENING_ZONE_M
 from .rail_rules import STOP_LINE_M, SUMO_RAIL_FOLLOW_MARGIN_M
@@ -209,20 +210,8 @@ class _Table(NamedTuple):
         else:
             coord, merge, pair, reach = _NONE_2D, _NONE_2D_B, _NONE_2D_I, _NONE_F
             work = (_NONE_2D_B, _NONE_2D_B)
-        p, f = ctrl.params, ctrl.followers
-        per_follower = (
-            f.mass_kg,
-            f.davis_c0,
-            f.davis_c1,
-            f.davis_c2,
-            f.service_brake,
-            f.emergency_brake,
-            f.max_brake,
-            ctrl.force_min_n,
-            ctrl.force_max_n,
-            ctrl.pred_length_m,
-            ctrl.pred_emergency_brake,
-        )
+        p = ctrl.params
+        per_follower = kernel_follower_arrays(ctrl)
         n = len(fleet.followers)
         static_f = np.empty((len(per_follower), n))
         for i, values in enumerate(per_follower):
