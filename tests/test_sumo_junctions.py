@@ -18,7 +18,7 @@ import pytest
 from conftest import run_python_json
 
 ROOT = Path(__file__).resolve().parents[1]
-FOLLOWERS = {"B1", "B2"}
+FOLLOWERS = {"B1", "B2", "A1", "A2"}
 
 CHILD = """
 import json, sys
@@ -34,13 +34,13 @@ print(json.dumps(r.summary))
 """
 
 
-def _merge(tmp_path, x_depart_s):
+def _merge(tmp_path, x_depart_s, **options):
     sys.path.insert(0, str(ROOT / "tools"))
     try:
         from make_merge import write_merge
     finally:
         sys.path.remove(str(ROOT / "tools"))
-    return write_merge(tmp_path / f"merge_{x_depart_s:g}", x_depart_s=x_depart_s)
+    return write_merge(tmp_path / f"merge_{x_depart_s:g}", x_depart_s=x_depart_s, **options)
 
 
 def _collisions(out: Path) -> list[tuple[str, str]]:
@@ -68,6 +68,26 @@ def test_no_collision_involves_a_follower_at_an_unsignalled_merge(tmp_path, x_de
     assert s["ended"] == "no_vehicles"
     if x_depart_s >= 10.0:
         assert not with_vc and [c for c in without if "B1" in c], without
+
+
+@pytest.mark.parametrize(
+    ("x_depart_s", "delay_s"),
+    [(-8.0, 1.0), (-2.0, 0.0), (8.0, 0.0)],
+    ids=["B_late", "tie", "A_late"],
+)
+def test_convoys_racing_from_both_branches_with_delays(tmp_path, x_depart_s, delay_s):
+    """A convoy on each branch, every T2T link delayed or not. SUMO alone collides at each of
+    these timings (its own trains, some 1-3 times); under VC only the two SUMO-driven leaders
+    A0 and B0 may still meet (at a tie), never a follower."""
+    folder = _merge(tmp_path, x_depart_s, a_convoy=True, delay_s=delay_s)
+    s = _run(folder, tmp_path / "vc")
+    _run(folder, tmp_path / "alone", vc=False)
+    with_vc, without = _collisions(tmp_path / "vc"), _collisions(tmp_path / "alone")
+    assert without, "no race: SUMO alone had no collision"
+    assert all(set(c) == {"A0", "B0"} for c in with_vc), with_vc
+    assert s["min_rbd_margin_m"] >= -0.01
+    assert s["junction_commits"] == 0 and s["follower_eb_steps"] == 0
+    assert s["ended"] == "no_vehicles"
 
 
 def test_giving_way_runs_the_same_on_the_fast_and_reference_paths(tmp_path):

@@ -1,9 +1,11 @@
 """Write a scenario where two branches merge at a junction that no signal of its own protects.
 
-``python tools/make_merge.py DIR [--signals] [--x-depart S]`` writes a network, routes and a
-``vc.toml``: a static convoy of three trains (B0 leading, B1 and B2 following) on the minor
-branch B and a SUMO-driven train X on the major branch A, departing ``--x-depart`` s after the
-convoy, so that both reach the merge node M at about the same time. M is a ``priority`` node
+``python tools/make_merge.py DIR [--signals] [--x-depart S] [--a-convoy] [--delay S]`` writes
+a network, routes and a ``vc.toml``: a static convoy of three trains (B0 leading, B1 and B2
+following) on the minor branch B and a SUMO-driven train X on the major branch A (with
+``--a-convoy``, a second convoy A0, A1, A2 instead), departing ``--x-depart`` s after the B
+convoy (B departs later where it is negative), so that both reach the merge node M at about
+the same time; ``--delay`` delays every T2T link from 60 s to 240 s. M is a ``priority`` node
 (A's edges have the higher priority); with ``--signals`` a rail signal stands on each branch
 1 km before M, whose block runs through M to the trunk's first signal (so M is protected only
 from far upstream, by signals that are no merge signals of their own). Used by
@@ -29,7 +31,15 @@ VTYPE = (
 )
 
 
-def write_merge(out_dir, signals: bool = False, x_depart_s: float = 20.0) -> Path:
+def write_merge(
+    out_dir,
+    signals: bool = False,
+    x_depart_s: float = 20.0,
+    a_convoy: bool = False,
+    delay_s: float = 0.0,
+) -> Path:
+    """``a_convoy``: a convoy A0, A1, A2 on branch A instead of the single train X (racing from
+    both branches); ``delay_s``: every T2T link delayed this much from 60 s to 240 s."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     upstream = "rail_signal" if signals else "priority"
@@ -76,12 +86,20 @@ def write_merge(out_dir, signals: bool = False, x_depart_s: float = 20.0) -> Pat
         ],
         out,
     )  # fmt: skip
-    trains = [
-        ("B0", "B", 0.0, 550.0),
-        ("B1", "B", 0.0, 440.0),
-        ("B2", "B", 0.0, 330.0),
-        ("X", "A", x_depart_s, 550.0),
-    ]
+    # A negative offset: branch B departs that much later instead.
+    t_a, t_b = max(x_depart_s, 0.0), max(-x_depart_s, 0.0)
+    trains = [(f"B{k}", "B", t_b, 550.0 - 110.0 * k) for k in range(3)]
+    if a_convoy:
+        trains += [(f"A{k}", "A", t_a, 550.0 - 110.0 * k) for k in range(3)]
+    else:
+        trains.append(("X", "A", t_a, 550.0))
+    convoys = '[["B0", "B1", "B2"]' + (', ["A0", "A1", "A2"]]' if a_convoy else "]")
+    followers = ["B1", "B2"] + (["A1", "A2"] if a_convoy else [])
+    delays = "".join(
+        f'\n[[t2t.delays]]\nfollower = "{f}"\nstart_s = 60.0\ntau_s = {delay_s}\nend_s = 240.0\n'
+        for f in followers
+        if delay_s > 0
+    )
     vehicles = "".join(
         f'    <vehicle id="{v}" type="metro" route="{r}" depart="{t:g}" departPos="{p:g}" '
         f'departSpeed="0" arrivalPos="max" insertionChecks="none"/>\n'
@@ -102,7 +120,7 @@ def write_merge(out_dir, signals: bool = False, x_depart_s: float = 20.0) -> Pat
         + "<configuration>\n"
         + '    <input><net-file value="merge.net.xml"/><route-files value="merge.rou.xml"/>'
         + "</input>\n"
-        + '    <time><begin value="0"/><end value="600"/><step-length value="0.1"/></time>\n'
+        + '    <time><begin value="0"/><end value="1200"/><step-length value="0.1"/></time>\n'
         + '    <processing><collision.action value="warn"/>'
         + '<collision.check-junctions value="true"/>'
         + '<collision.mingap-factor value="0"/></processing>\n'
@@ -113,7 +131,7 @@ def write_merge(out_dir, signals: bool = False, x_depart_s: float = 20.0) -> Pat
         'sumocfg = "merge.sumocfg"\nstep_length_s = 0.1\n\n'
         '[controller]\nd0_m = 10.0\neps_c_s = 5.0\nformulation = "discrete"\n\n'
         "[train]\nmass_kg = 383000.0\nlength_m = 100.0\n\n"
-        '[convoys]\nexplicit = [["B0", "B1", "B2"]]\n'
+        f"[convoys]\nexplicit = {convoys}\n" + delays
     )
     return out
 
@@ -123,8 +141,10 @@ def main(argv: list[str]) -> int:
     p.add_argument("dir")
     p.add_argument("--signals", action="store_true")
     p.add_argument("--x-depart", type=float, default=20.0)
+    p.add_argument("--a-convoy", action="store_true")
+    p.add_argument("--delay", type=float, default=0.0)
     a = p.parse_args(argv)
-    print(write_merge(a.dir, a.signals, a.x_depart))
+    print(write_merge(a.dir, a.signals, a.x_depart, a.a_convoy, a.delay))
     return 0
 
 

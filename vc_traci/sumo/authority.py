@@ -146,10 +146,13 @@ class Authority:
         A junction no rail signal controls is a merge or crossing at a ``priority`` node
         (``RouteGeometry.conflict_vias``). Within its braking reach of one, a follower asks
         SUMO for the foes approaching it (``getJunctionFoes``) and gives way, as SUMO's
-        junction logic says, to each train outside its own convoy that it must respond to;
-        where both must respond to each other, to the nearer one. A follower that can no
-        longer stop before the stop line at SB goes on (it would stop inside the junction),
-        counted in ``junction_commits``. docs/coupling.md gives the argument."""
+        junction logic says, to each train outside its own convoy that it must respond to
+        (where both must respond to each other, to the nearer one); to a SUMO-driven train
+        that would reach the conflict before it has cleared it, even where the right of
+        way is the follower's; and while a train occupies the junction's crossing lanes. A
+        follower that can no longer stop before the stop line at SB goes on (it would stop
+        inside the junction), counted in ``junction_commits``. docs/coupling.md gives the
+        argument."""
         if not self.jn_any:
             return None
         t = self.vc.time_s
@@ -160,6 +163,7 @@ class Authority:
         result, yielding = None, set()
         fol, dt = self.vc.fleet.followers, self.vc.dt_s
         sb = self.vc.fleet.follower_params.service_brake
+        length, d0 = self.vc.fleet.follower_params.length_m, self.vc.scenario.controller.d0_m
         geometry, occupancy = self.vc.geometry, self.vc.api.lane.getLastStepOccupancy
         for j in near.tolist():
             f = fol[j]
@@ -177,14 +181,22 @@ class Authority:
                 ):
                     rooms.append(coord - f_pos[j] - STOP_LINE_M)
             for foe in self.vc.io.junction_foes(f, JUNCTION_LOOKAHEAD_M):
-                foe_id, ego_dist, foe_dist, ego_must, foe_must = (
-                    foe[0],
-                    foe[1],
-                    foe[2],
-                    foe[7],
-                    foe[8],
-                )
-                if foe_id in convoy or not ego_must or (foe_must and foe_dist > ego_dist):
+                foe_id, ego_dist, foe_dist, ego_exit = foe[0], foe[1], foe[2], foe[3]
+                ego_must, foe_must = foe[7], foe[8]
+                if foe_id in convoy:
+                    continue
+                if not ego_must:
+                    # Right of way is the follower's, but a SUMO-driven train does not give
+                    # way to a train under speed mode 0 in time (seen: it runs into followers
+                    # crossing in front of it): give way to one that would reach the conflict
+                    # before the follower has cleared it, at their speeds now.
+                    if foe_id in self.vc.fleet._follower_set:
+                        continue
+                    v_foe = max(self.vc.io.speed_of(foe_id), 0.0)
+                    clear_s = (ego_exit + length[j] + d0) / max(float(f_v[j]), 0.1)
+                    if not v_foe * clear_s > foe_dist:
+                        continue
+                elif foe_must and foe_dist > ego_dist:
                     continue
                 # The junction of this conflict: the last stop line before its point.
                 before = ahead[ahead <= ego_dist + 1e-6]

@@ -63,6 +63,7 @@ class GetterReader:
         self._road, self._lane_pos = get("vehicle", "getRoadID"), get("vehicle", "getLanePosition")
         self._leader = get("vehicle", "getLeader")
         self.junction_foes = get("vehicle", "getJunctionFoes")
+        self.speed_of = self._speed
         self._tls_state = self.signal_state = get("trafficlight", "getRedYellowGreenState")
         self.set_speed = get("vehicle", "setSpeed")
         self._unknown = api.TraCIException
@@ -149,6 +150,9 @@ class SubscriptionReader:
 
     def junction_foes(self, vid: str, distance_m: float) -> list:
         return self.api.vehicle.getJunctionFoes(vid, distance_m)
+
+    def speed_of(self, vid: str) -> float:
+        return self.api.vehicle.getSpeed(vid)
 
     def read(self, ids: list[str], route_ids_of=None):
         res = self.api.vehicle.getAllSubscriptionResults()
