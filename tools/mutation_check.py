@@ -4,7 +4,7 @@
 A curated, data-driven list of single small changes ("mutants") to the control math, the T2T
 channel, the SUMO step, the recorder and the metrics. Each mutant is applied alone to a fresh
 copy of the repository tree in a temporary folder (the working tree is never touched), then a
-chosen subset of the test suite runs there (``pytest -x -q -p no:cacheprovider``, with
+chosen subset of the test suite runs there (``pytest -x -q -n 0 -p no:cacheprovider``, with
 PYTHONPATH and cwd in the copy and a timeout per mutant). A mutant is *killed* when the tests
 fail, *survived* when they pass, *timeout* when they exceed the time limit (killed, but reported
 separately) and *error* when it cannot be applied (its snippet is not found exactly once: the
@@ -48,6 +48,8 @@ SNIPPET_TEST = (
 PYTEST_ARGS = [
     "-x",
     "-q",
+    "-n",
+    "0",  # one process per mutant: ``--jobs`` runs mutants side by side instead
     "-p",
     "no:cacheprovider",
     "--hypothesis-seed=0",

@@ -306,6 +306,14 @@ class T2TChannel:
         self.send(t_s, position_m, speed_mps, accel_mps2)
         return self.receive(t_s)
 
+    def fresh_buffers(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(current packets, held packets, all-False stale flags) for a caller that runs
+        ``kernel.fresh_packets`` itself (the fused step), then ``took_fresh``."""
+        if len(self._not_stale) != self.n_links:
+            self._fresh_due = np.ones(self.n_links, dtype=bool)
+            self._not_stale = np.zeros(self.n_links, dtype=bool)
+        return self._current, self._held, self._not_stale
+
     def took_fresh(self, held: np.ndarray | None = None) -> Received:
         """After ``kernel.fresh_packets`` held every link's packet of this step: the state
         ``send`` + ``receive`` leave on that path (all due, the held packets are this step's)

@@ -111,9 +111,7 @@ class FusedStep:
             resend = np.fromiter((f in vc._resend for f in fleet.followers), bool, n)
         ch, ride = vc.channel, vc.follower_step.ride
         changed = np.empty(n, dtype=np.int64)
-        if len(ch._not_stale) != n:
-            ch._fresh_due = np.ones(n, dtype=bool)
-            ch._not_stale = np.zeros(n, dtype=bool)
+        current, held, not_stale = ch.fresh_buffers()
         code, infeasible, n_changed = rk.follower_control(
             vc.time_s,
             block,
@@ -134,8 +132,8 @@ class FusedStep:
             SUMO_RAIL_FOLLOW_MARGIN_M,
             *table.limits,
             vc.dt_s,
-            ch._current,
-            ch._held,
+            current,
+            held,
             t2t.MAX_PLAUSIBLE_POSITION_M,
             t2t.MAX_PLAUSIBLE_SPEED_MPS,
             t2t.MAX_PLAUSIBLE_ACCEL_MPS2,
@@ -144,7 +142,7 @@ class FusedStep:
             *table.control,
             ride._prev_accel,
             ride.state,
-            ch._not_stale,
+            not_stale,
             fleet.sent_mps,
             _NONE_B if resend is None else resend,
             resend is not None,
