@@ -319,9 +319,7 @@ class T2TChannel:
         ``send`` + ``receive`` leave on that path (all due, the held packets are this step's)
         and what each follower holds (``held``: a copy of them made already)."""
         self._all_due = True
-        if len(self._fresh_due) != self.n_links:
-            self._fresh_due = np.ones(self.n_links, dtype=bool)
-            self._not_stale = np.zeros(self.n_links, dtype=bool)
+        self.fresh_buffers()  # (the due and stale flags sized to the links)
         self._current_due = self._fresh_due
         if held is None:
             held = self._held.copy()
