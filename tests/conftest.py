@@ -127,6 +127,56 @@ def build_net(folder: Path, name: str, nodes_xml: str, edges_xml: str, *options:
     return folder / f"{name}.net.xml"
 
 
+def write_flow_ring(folder: Path) -> None:
+    """A SUMO rail scenario as a third party writes one: a ring of 8 rail-signal nodes (~6.1
+    km), stations S1..S4 on every other edge, a flow of 4 trains 180 s apart on a route
+    repeated 6 times (cycleTime 720 s) with ``until`` stops (SUMO shifts them per vehicle)."""
+    import math
+    import re
+
+    n, radius = 8, 1000.0
+    nodes = "\n".join(
+        f'  <node id="n{k}" x="{radius * math.cos(2 * math.pi * k / n):.2f}" '
+        f'y="{radius * math.sin(2 * math.pi * k / n):.2f}" type="rail_signal"/>'
+        for k in range(n)
+    )
+    edges = "\n".join(
+        f'  <edge id="e{k}" from="n{k}" to="n{(k + 1) % n}" numLanes="1" speed="22" '
+        'allow="subway"/>'
+        for k in range(n)
+    )
+    build_net(folder, "ring", f"<nodes>\n{nodes}\n</nodes>", f"<edges>\n{edges}\n</edges>")
+    stops = "\n".join(
+        f'  <trainStop id="S{j + 1}" lane="e{2 * j}_0" startPos="200" endPos="500"/>'
+        for j in range(4)
+    )
+    (folder / "stops.add.xml").write_text(f"<additional>\n{stops}\n</additional>")
+    vtype = re.search(r"<vType .*?/>", STRAIGHT_ROUTES, re.S).group(0)
+    ring = " ".join(f"e{k}" for k in range(n))
+    (folder / "ring.rou.xml").write_text(
+        f"""<routes>
+  {vtype}
+  <route id="loop" edges="{ring}" repeat="6" cycleTime="720">
+    <stop busStop="S1" duration="20" until="60"/>
+    <stop busStop="S2" duration="20" until="240"/>
+    <stop busStop="S3" duration="20" until="420"/>
+    <stop busStop="S4" duration="20" until="600"/>
+  </route>
+  <flow id="f_0" type="metro" route="loop" begin="0" period="180" number="4" departPos="100"
+        departSpeed="0"/>
+</routes>"""
+    )
+    (folder / "ring.sumocfg").write_text(
+        """<configuration>
+  <input><net-file value="ring.net.xml"/><route-files value="ring.rou.xml"/>
+    <additional-files value="stops.add.xml"/></input>
+  <time><begin value="0"/><end value="4000"/></time>
+  <processing><collision.mingap-factor value="0"/></processing>
+  <report><no-step-log value="true"/></report>
+</configuration>"""
+    )
+
+
 @pytest.fixture(scope="session")
 def straight_scenario(tmp_path_factory) -> Path:
     """A 6 km straight track with a 3-train convoy, its net built by the wheel's netconvert."""

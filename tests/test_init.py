@@ -175,3 +175,40 @@ def test_init_makes_no_convoy_of_a_flow_and_says_why(tmp_path, capsys):
 
     dwells = read_table(out, "stations")
     assert len(dwells) == 8 and (dwells["dwell"] >= 9.9).all(), dwells
+
+
+def test_init_on_a_flow_on_a_ring_keeps_the_flow_apart_and_every_station_is_rated(tmp_path, capsys):
+    """A flow of 4 trains on a ring (repeat route, ``until`` stops): init makes no convoy of
+    it; the run rates all 4 stations at the timetable's 4 trains per 720 s cycle (20 /h),
+    each within 10 % of its passes counted over its window, as SUMO alone does, and every
+    train keeps every dwell (>= 20 s, longer where ``until`` holds it)."""
+    from conftest import write_flow_ring
+
+    from vc_traci.outputs import read_table
+
+    folder = tmp_path / "ring"
+    folder.mkdir()
+    write_flow_ring(folder)
+    assert main(["init", str(folder)]) == 0
+    assert "0 convoys" in capsys.readouterr().out
+    assert (
+        '# not a convoy: ["f_0.0", "f_0.1", "f_0.2", "f_0.3"]' in (folder / "vc.toml").read_text()
+    )
+    rates = {}
+    for mode in ("vc", "no-vc"):
+        out = tmp_path / mode
+        args = ["run", str(folder), "--no-plots", "--no-progress", "--out", str(out)]
+        assert main(args + (["--no-vc"] if mode == "no-vc" else [])) == 0
+        summary = json.loads((out / "summary.json").read_text())
+        stations = summary["stations"]
+        assert [s["station"] for s in stations] == ["S1", "S2", "S3", "S4"]
+        for s in stations:
+            counted = s["passes"] / s["window_s"] * 3600.0
+            assert s["reliable"] and abs(s["trains_per_h"] - counted) <= 0.1 * counted, s
+            assert abs(s["trains_per_h"] - 20.0) < 1e-6, s
+        rates[mode] = [s["trains_per_h"] for s in stations]
+        assert summary["collisions"] == 0
+        dwells = read_table(out, "stations")
+        assert dwells["train"].nunique() == 4 and (dwells["dwell"] >= 20.0 - 0.2).all(), dwells
+        assert dwells.groupby("train").size().min() >= 4 * 4  # 4 or more laps each
+    assert rates["vc"] == rates["no-vc"]

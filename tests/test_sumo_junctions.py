@@ -99,3 +99,38 @@ def test_giving_way_runs_the_same_on_the_fast_and_reference_paths(tmp_path):
     for key in ("collisions", "min_rbd_margin_m", "junction_commits", "follower_eb_steps"):
         assert fast[key] == ref[key], key
     assert fast["perf"]["fused_steps"] > 1000
+
+
+CIRCUIT_CHILD = """
+import json, sys
+from vc_traci.config import load_scenario
+from vc_traci.control.channel import RandomDelays
+from vc_traci.sumo.runner import run_scenario
+folder, out, delays = sys.argv[1], sys.argv[2], float(sys.argv[3])
+options = {"delay_model": RandomDelays(delays, 0.1, seed=3)} if delays else None
+r = run_scenario(load_scenario(folder), out, progress=False, listener_options=options)
+print(json.dumps(r.summary))
+"""
+
+
+@pytest.mark.parametrize(("seed", "delay_s"), [(1, 0.0), (3, 1.0)])
+def test_a_circuit_whose_merges_no_signal_protects_runs_safely_to_its_end(tmp_path, seed, delay_s):
+    """The circuit (three entry branches, a rerouter, laps) with its merge junctions as
+    ``priority`` nodes, dynamic coupling; the second run with every packet delayed up to 1 s
+    and 10 % lost. A follower on a branch must give way to the loop's trains, but not to one
+    held at a red short of the merge while the follower is inside a block through it: SUMO
+    keeps that red until the follower is through (before that rule, seed 1 deadlocked at
+    2,268 s, the branch's followers waiting for loop trains that waited for them)."""
+    sys.path.insert(0, str(ROOT / "tools"))
+    try:
+        from make_circuit import write_circuit
+    finally:
+        sys.path.pop(0)
+    folder = write_circuit(tmp_path / "c", n_trains=30, seed=seed, unsignalled_merges=True)
+    toml = folder / "vc.toml"
+    text = toml.read_text()
+    toml.write_text(text[: text.index("[convoys]")] + '[coupling]\nmode = "dynamic"\n')
+    s = run_python_json(CIRCUIT_CHILD, folder, tmp_path / "out", delay_s, cwd=tmp_path)
+    assert s["ended"] == "no_vehicles", s["deadlock"]
+    assert s["collisions"] == 0 and s["true_gap_overlaps"] == 0, s
+    assert s["min_rbd_margin_m"] >= -0.01 and s["couplings"] >= 20, s

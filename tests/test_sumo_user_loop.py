@@ -27,22 +27,61 @@ vc = vc_traci.VirtualCouplingListener(traci, scenario)
 listener = traci.addStepListener(vc)
 plans = {
     # a middle train running, a leader, the last train of a convoy
-    "remove": [(200.0, "c00.1"), (400.0, "c00.0"), (800.0, "c02.2")],
+    "remove": [(200.0, "remove", "c00.1", 0), (400.0, "remove", "c00.0", 0),
+               (800.0, "remove", "c02.2", 0)],
     # a follower dwelling at S02 (commanded to creep), a follower running (slowed by 3 %),
     # a leader (SUMO's train)
-    "command": [(400.0, "c01.1"), (401.0, "c01.1"), (560.0, "c01.2"), (1000.0, "c03.0")],
+    "command": [(400.0, "speed", "c01.1", 0), (401.0, "speed", "c01.1", 0),
+                (560.0, "speed", "c01.2", 0), (1000.0, "speed", "c03.0", 0)],
+    # slowDown, setStop, moveTo on leaders and followers; signals forced red for 60 s
+    "others": [(300.0, "slow", "c00.0", 0), (320.0, "slow", "c00.1", 0),
+               (350.0, "stop", "c01.1", 0), (360.0, "stop", "c01.0", 0),
+               (700.0, "move", "c02.1", 5.0), (720.0, "move", "c02.2", -20.0),
+               (740.0, "move", "c02.0", -5.0), (760.0, "move", "c02.0", 20.0),
+               (1000.0, "red", "c03.1", 0), (1300.0, "red", "c04.0", 0)],
+    # simulationStep(t): 50 s in one call
+    "jump": [(100.0, "jump", "c00.0", 50.0)],
 }
-minimum, done = float("inf"), []
+v_api, forced = traci.vehicle, []
+
+
+def act(t, what, v, amount):
+    speed = v_api.getSpeed(v)
+    if what == "remove":
+        v_api.remove(v)
+    elif what == "speed":
+        v_api.setSpeed(v, max(0.1, speed * 0.97))
+    elif what == "slow":
+        v_api.slowDown(v, max(speed - 2.0, 0.0), 5.0)
+    elif what == "stop":  # halfway along the third edge ahead, 20 s
+        route = v_api.getRoute(v)
+        edge = route[min(v_api.getRouteIndex(v) + 3, len(route) - 1)]
+        v_api.setStop(v, edge, pos=0.5 * traci.lane.getLength(edge + "_0"), duration=20.0)
+    elif what == "move":  # along its lane by ``amount`` [m]
+        lane = v_api.getLaneID(v)
+        pos = v_api.getLanePosition(v) + amount
+        v_api.moveTo(v, lane, min(max(pos, 0.0), traci.lane.getLength(lane)))
+    elif what == "jump":  # SUMO on by ``amount`` [s] in one call
+        traci.simulationStep(t + amount)
+    elif what == "red":  # the next signal ahead of v, red for 60 s
+        tls = v_api.getNextTLS(v)[0][0]
+        n = len(traci.trafficlight.getRedYellowGreenState(tls))
+        traci.trafficlight.setRedYellowGreenState(tls, "r" * n)
+        forced.append((t + 60.0, tls))
+
+
+minimum, done, arrived = float("inf"), [], []
 while traci.simulation.getMinExpectedNumber() > 0 and traci.simulation.getTime() < float(until):
     traci.simulationStep()
     t = traci.simulation.getTime()
-    for when, v in plans[kind]:
-        if abs(t - when) < 1e-6 and v in traci.vehicle.getIDList():
-            if kind == "remove":
-                traci.vehicle.remove(v)
-            else:
-                traci.vehicle.setSpeed(v, max(0.1, traci.vehicle.getSpeed(v) * 0.97))
+    arrived += traci.simulation.getArrivedIDList()
+    for when, what, v, amount in plans[kind]:
+        if abs(t - when) < 1e-6 and v in v_api.getIDList():
+            act(t, what, v, amount)
             done.append(v)
+    for when, tls in forced:
+        if abs(t - when) < 1e-6:
+            traci.trafficlight.setProgram(tls, "0")  # back to the rail signal's own logic
     if vc.followers and len(vc.rbd_margins()):
         minimum = min(minimum, float(vc.rbd_margins().min()))
 traci.removeStepListener(listener)
@@ -50,6 +89,8 @@ traci.close()
 collisions = sum(1 for _ in ET.parse(out + "/collisions.xml").getroot().iter("collision"))
 print(json.dumps({"done": done, "min_margin": minimum, "collisions": collisions,
                   "foreign": vc.foreign_commands, "removed": vc.fleet.removed_by_others,
+                  "undone": vc.moves.undone, "kept": vc.moves.kept, "skipped": vc.skipped_steps,
+                  "arrived": arrived,
                   "events": [list(e) for e in vc.coupling_events]}))
 """
 
@@ -79,3 +120,28 @@ def test_a_command_the_listener_did_not_send_is_counted_and_overridden(tmp_path)
     assert r["done"] == ["c01.1", "c01.1", "c01.2", "c03.0"]
     assert r["foreign"] == 3 and r["removed"] == 0
     assert r["collisions"] == 0
+
+
+def test_the_users_slowdown_setstop_moveto_and_red_signals_keep_every_convoy_safe(tmp_path):
+    """slowDown on a leader and a follower; setStop on a follower (SUMO's stops override
+    setSpeed: the listener removes it before SUMO's next step, counted) and on a leader (its
+    convoy stops with it); moveTo a follower 5 m toward its predecessor and a leader 5 m back
+    toward its follower (undone: put back where their own motion took them), a leader 20 m on
+    and the last follower 20 m back (kept: the gaps grew); the next signal ahead of a follower
+    and of a leader forced red for 60 s. No exception, no collision, the RBD kept, every train
+    of the five convoys arrives."""
+    r = run_python_json(CHILD, METRO, tmp_path, "others", "libsumo", 2500, cwd=tmp_path)
+    assert len(r["done"]) == 10, r["done"]
+    assert r["collisions"] == 0 and r["min_margin"] >= -0.01, r
+    assert r["undone"] == 2 and r["kept"] == 2, r
+    # slowDown on c00.1 (one step off its command) and the stop given to c01.1.
+    assert r["foreign"] == 2 and r["removed"] == 0 and r["skipped"] == 0, r
+    assert {f"c0{k}.{j}" for k in range(5) for j in range(3)} <= set(r["arrived"]), r["arrived"]
+    assert not any(e[1] == "decoupling" for e in r["events"]), r["events"]
+
+
+def test_a_multi_step_call_is_counted_and_reported(tmp_path):
+    """simulationStep(t) runs SUMO to t with the listener called once: the steps it missed
+    (the followers were not controlled in them) are counted."""
+    r = run_python_json(CHILD, METRO, tmp_path, "jump", "libsumo", 200, cwd=tmp_path)
+    assert r["done"] == ["c00.0"] and r["skipped"] == 499, r

@@ -152,7 +152,7 @@ def exit_geometry():
     return nodes, edges
 
 
-def write_network(out: Path) -> None:
+def write_network(out: Path, unsignalled_merges: bool = False) -> None:
     nod = [
         HEAD,
         "<!-- circuit: counter-clockwise loop, 3 entry branches, 1 exit "
@@ -161,7 +161,7 @@ def write_network(out: Path) -> None:
     edg = [HEAD, "<edges>\n"]
     for s, nid, c in loop_nodes():
         x, y = loop_point(s)
-        kind = "rail_signal"
+        kind = "priority" if unsignalled_merges and nid in MERGES else "rail_signal"
         nod.append(
             f'    <node id="{nid}" x="{x:.2f}" y="{y:.2f}" type="{kind}"/> '
             f"<!-- s = {s:.0f} m, {c} -->\n"
@@ -249,11 +249,19 @@ def timetable(n_trains: int) -> list[tuple[str, int, float, int, bool]]:
     return trains
 
 
-def write_circuit(out_dir, n_trains: int = 30, seed: int = 1, p_exit: float = 0.7) -> Path:
-    """Write the circuit scenario into ``out_dir`` (created); returns the folder."""
+def write_circuit(
+    out_dir,
+    n_trains: int = 30,
+    seed: int = 1,
+    p_exit: float = 0.7,
+    unsignalled_merges: bool = False,
+) -> Path:
+    """Write the circuit scenario into ``out_dir`` (created); returns the folder.
+    ``unsignalled_merges``: the merge junctions M1..M3 are ``priority`` nodes, not rail
+    signals (SUMO's right of way decides there: the loop has priority over the turnouts)."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    write_network(out)
+    write_network(out, unsignalled_merges)
     add = [HEAD, "<additional>\n"]
     for st, s in STATIONS.items():
         eid = next(e[0] for e in loop_edges() if e[5] == st)
@@ -371,8 +379,11 @@ def main(argv=None) -> int:
     p.add_argument("--trains", type=int, default=30)
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--p-exit", type=float, default=0.7)
+    p.add_argument(
+        "--unsignalled-merges", action="store_true", help="merge junctions without rail signals"
+    )
     a = p.parse_args(argv)
-    write_circuit(a.out, a.trains, a.seed, a.p_exit)
+    write_circuit(a.out, a.trains, a.seed, a.p_exit, a.unsignalled_merges)
     return 0
 
 

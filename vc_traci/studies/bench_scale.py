@@ -114,6 +114,7 @@ def _result(runs: dict) -> dict:
     later = [r["after_first_step"] for r in runs["vc"] if r.get("after_first_step")]
     later_events = sum(x["membership_events"] for x in later)
     later_wall = sum(x["membership_wall_s"] for x in later)
+    later_vehicles = sum(x.get("membership_vehicles") or 0 for x in later)
     return {
         "bare": bare,
         "no_vc": no_vc,
@@ -136,6 +137,13 @@ def _result(runs: dict) -> dict:
         "membership_ms_per_event": 1e3 * wall / events if events else None,
         "membership_ms_per_event_after_first_step": 1e3 * later_wall / later_events
         if later_events
+        else None,
+        # Per vehicle that came or went: a larger network changes more vehicles in a step.
+        "membership_vehicles_per_event_after_first_step": later_vehicles / later_events
+        if later_events and later_vehicles
+        else None,
+        "membership_ms_per_vehicle_after_first_step": 1e3 * later_wall / later_vehicles
+        if later_vehicles
         else None,
         "collisions": max(r["collisions"] for v in ("no_vc", "vc") for r in runs[v]),
         "min_cpu_share": min(
@@ -291,6 +299,7 @@ class _FirstStepProbe:
                     probe.first = {
                         "membership_events": getattr(self, "membership_events", None),
                         "membership_wall_s": getattr(self, "membership_wall_s", None),
+                        "membership_vehicles": getattr(self, "membership_vehicles", None),
                     }
                 return done
 
@@ -311,6 +320,7 @@ class _FirstStepProbe:
         return {
             "membership_events": perf["membership_events"] - first["membership_events"],
             "membership_wall_s": perf["membership_wall_s"] - first["membership_wall_s"],
+            "membership_vehicles": perf["membership_vehicles"] - first["membership_vehicles"],
         }
 
 

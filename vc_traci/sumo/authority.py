@@ -183,7 +183,9 @@ class Authority:
             for foe in self.vc.io.junction_foes(f, JUNCTION_LOOKAHEAD_M):
                 foe_id, ego_dist, foe_dist, ego_exit = foe[0], foe[1], foe[2], foe[3]
                 ego_must, foe_must = foe[7], foe[8]
-                if foe_id in convoy:
+                if foe_id in convoy or self._held_by_a_red(
+                    foe_id, foe_dist, info, f_pos[j], ego_dist
+                ):
                     continue
                 if not ego_must:
                     # Right of way is the follower's, but a SUMO-driven train does not give
@@ -218,6 +220,24 @@ class Authority:
         self._yielding = yielding
         self._jn_step = (t, result)
         return result
+
+    def _held_by_a_red(self, foe: str, foe_dist_m: float, info: dict, pos_m: float, ego_dist_m):
+        """Is ``foe`` held at a red rail signal short of the conflict, while the follower (at
+        ``pos_m`` on route ``info``, the conflict ``ego_dist_m`` ahead) is inside the block
+        of a signal it passed, which reaches through the conflict? Then SUMO keeps the foe's
+        signal red until the follower's block is clear (a driveway through the conflict is
+        occupied), and the foe is no foe (SUMO's own junction logic does not count a train
+        behind a red either). Giving way to it would wait forever: the foe's signal waits for
+        the follower."""
+        signals = [s for s, _, _ in info.get("signals", ())]
+        if not any(s < pos_m for s in signals) or any(
+            pos_m < s < pos_m + ego_dist_m for s in signals
+        ):
+            return False
+        return any(
+            dist < foe_dist_m and not PROCEEDS[ord(state[0])] if state else False
+            for _, _, dist, state in self.vc.io.next_signals(foe)
+        )
 
     def _signal_red(self, candidates: np.ndarray) -> np.ndarray:
         """Per distinct (signal, link) pair: does it stop a train now? (plus a False pad).

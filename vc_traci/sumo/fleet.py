@@ -168,6 +168,7 @@ class Fleet:
         # their bookkeeping took.
         self.membership_events = 0
         self.membership_wall_s = 0.0
+        self.membership_vehicles = 0  # vehicles that came or went in those steps
         self.removed_by_others = 0  # vehicles removed by the user's loop (or another client)
 
     def enlist(self, vid: str) -> None:
@@ -249,9 +250,13 @@ class Fleet:
         dirty = [f for f in self.dirty if f in self._follower_set and f not in new]
         self.dirty = set()
         if dirty:
-            index = {f: j for j, f in enumerate(self.followers)}
+            # Their rows among the kept ones, found by departure number (C speed, not a dict of
+            # every follower: a change costs what changed).
+            seqs = np.fromiter((self._seq_of[f] for f in dirty), np.int64, len(dirty))
+            at = np.flatnonzero(np.isin(cols["f_seq"], seqs))
+            index = dict(zip(cols["f_seq"][at].tolist(), at.tolist(), strict=True))
             for f in dirty:
-                _set_row(cols, index[f], self._follower_row(f))
+                _set_row(cols, index[self._seq_of[f]], self._follower_row(f))
         if added:
             _append_rows(cols, [self._follower_row(f) for f in added])
         self.vc.authority.watch_leaders(self.followers, self._follower_set)
@@ -444,4 +449,5 @@ class Fleet:
         self.vc.readings.on_rows(keep, len(new))
         self.rebuild()
         self.membership_events += 1
+        self.membership_vehicles += len(arrived) + len(new)
         self.membership_wall_s += time.perf_counter() - t0

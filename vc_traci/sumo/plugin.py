@@ -53,6 +53,7 @@ from .authority import Authority
 from .coupling import COUPLING_COLUMNS, Coupling
 from .fleet import Fleet
 from .fused import FusedStep
+from .moves import UserMoves
 from .paths import Paths
 from .rail_rules import INVALID, TELEPORT_OPTIONS
 from .readings import Readings
@@ -113,7 +114,10 @@ class VirtualCouplingListener(StepListener):
     ``compiled=False`` runs the numpy reference of the control step instead of
     :mod:`vc_traci.control.kernel`; ``resend_every_step`` sends every follower's speed every
     step instead of only when it changed (SUMO holds a command until it is changed);
-    ``routes_can_change=False`` promises that only SUMO's rerouting devices change routes.
+    ``routes_can_change=False`` promises that only SUMO's rerouting devices change routes;
+    ``others_may_stop=False`` promises that no one else gives followers SUMO stops (``run``:
+    its loop runs no user code), sparing a look at each follower's stops every step (0.3 us a
+    follower on libsumo).
     """
 
     def __init__(
@@ -127,6 +131,7 @@ class VirtualCouplingListener(StepListener):
         compiled: bool | None = None,
         resend_every_step: bool = False,
         routes_can_change: bool = True,
+        others_may_stop: bool = True,
     ):
         super().__init__()
         self.api = api
@@ -162,8 +167,12 @@ class VirtualCouplingListener(StepListener):
         self.foreign_commands = 0  # follower-steps moved by a command the listener did not send
         self._foreign_reported: set[str] = set()
         self.time_s = 0.0
+        self._others_may_stop = others_may_stop
+        self.skipped_steps = 0  # SUMO steps run without this listener (simulationStep(t))
+        self._stepped_at_s: float | None = None
         # The parts, each with its own state; ``step`` runs them in order.
         self.readings = Readings(self)
+        self.moves = UserMoves(self)
         self.fleet = Fleet(self, colour_of)
         self.paths = Paths(self, routes_can_change)
         self.authority = Authority(self)
@@ -175,6 +184,7 @@ class VirtualCouplingListener(StepListener):
     # --- the step -------------------------------------------------------------------------
     def step(self, t=0) -> bool:
         self.time_s = self.api.simulation.getTime()
+        self._note_skipped_steps()
         fleet, paths, coupling = self.fleet, self.paths, self.coupling
         fleet.update_membership()
         routes = self.readings.read()
@@ -185,6 +195,8 @@ class VirtualCouplingListener(StepListener):
             self.last_output = None
             self._resend.clear()
             return True
+        if self._others_may_stop:
+            self._override_foreign_stops(self.fleet.followers)
         coupling.release_left_elsewhere()
         # Paths before control: a release rebuilds the arrays, so look again (each pass
         # releases at least one follower or ends).
@@ -257,11 +269,52 @@ class VirtualCouplingListener(StepListener):
             fleet.sent_mps[changed] = speeds
         self.last_command_mps = v_new
 
+    def _note_skipped_steps(self) -> None:
+        """A step listener runs once per ``simulationStep`` call: ``simulationStep(t)`` runs
+        SUMO to ``t`` with the followers on their last commands, uncontrolled. Counted in
+        ``skipped_steps`` and reported once; nothing can undo it."""
+        last, self._stepped_at_s = self._stepped_at_s, self.time_s
+        if last is None:
+            return
+        skipped = round((self.time_s - last) / self.dt_s) - 1
+        if skipped > 0:
+            if not self.skipped_steps:
+                _log.warning(
+                    "simulationStep ran %d SUMO steps up to t = %.1f s without the listener: "
+                    "the followers were not controlled in them (step one step at a time)",
+                    skipped + 1,
+                    self.time_s,
+                )
+            self.skipped_steps += skipped
+
+    def _override_foreign_stops(self, followers) -> None:
+        """SUMO's stops override setSpeed even under speed mode 0 (from rest SUMO may start a
+        follower toward its stop; a follower released there may meet a red it cannot stop
+        for): a stop someone else gave a follower (``setStop``, ``setBusStop``) is removed
+        before SUMO's next step, counted in ``foreign_commands`` and reported once. The
+        listener's own followers have none (taken at the hand-over). Stop the leader: the
+        convoy stops with it."""
+        get_stops, fleet = self.api.vehicle.getStops, self.fleet
+        for f in followers:
+            # (A new route still to be taken, inside a junction, brings its stops along.)
+            if get_stops(f, 1) and fleet.route_ids[fleet.row_of[f]] != "":
+                self.plans.remove_sumo_stops(f)
+                self.foreign_commands += 1
+                if f not in self._foreign_reported:
+                    self._foreign_reported.add(f)
+                    _log.warning(
+                        "%s was given a SUMO stop by someone else at t = %.1f s: removed (the "
+                        "controller drives it; stop its convoy's leader instead)",
+                        f,
+                        self.time_s,
+                    )
+
     def _override_foreign_commands(self) -> None:
         """Under speed mode 0 a follower moves at exactly the speed last commanded; moving at
         another one, it was commanded by someone else (``setSpeed``, ``slowDown`` from the
         user's loop). That command is overridden now (the listener's is sent again), counted
-        in ``foreign_commands`` and reported once per follower."""
+        in ``foreign_commands`` and reported once per follower; one that was given a SUMO stop
+        loses it (``_override_foreign_stops``)."""
         sent = self.fleet.sent_mps
         if not len(sent):
             return
@@ -272,6 +325,8 @@ class VirtualCouplingListener(StepListener):
         ids = [self.fleet.followers[j] for j in np.flatnonzero(foreign).tolist()]
         ids = [f for f in ids if f not in self._resend]  # SUMO dropped it: a new route
         self.foreign_commands += len(ids)
+        if not self._others_may_stop:  # (a stop would keep it off its command)
+            self._override_foreign_stops(ids)
         for f in ids:
             if f not in self._foreign_reported:
                 self._foreign_reported.add(f)
@@ -293,8 +348,9 @@ class VirtualCouplingListener(StepListener):
         """The fleet's follower table changed (``cols``): the T2T links, the controller and the
         parts that hold per-follower state follow it."""
         fleet = self.fleet
-        if self._delay_model is None:
-            link_of = {f: j for j, f in enumerate(fleet.followers) if f in self._delay_followers}
+        if self._delay_model is None and self._delay_followers:
+            delayed = self._delay_followers
+            link_of = {f: j for j, f in enumerate(fleet.followers) if f in delayed}
             self.channel.set_delays(
                 DelayEpisodes(
                     [
@@ -391,6 +447,7 @@ class VirtualCouplingListener(StepListener):
     membership_version = _part("fleet", "membership_version")
     membership_events = _part("fleet", "membership_events")
     membership_wall_s = _part("fleet", "membership_wall_s")
+    membership_vehicles = _part("fleet", "membership_vehicles")
     route_version = _part("paths", "route_version")
     rerouted = _part("paths", "rerouted")
     routes_can_change = _part("paths", "routes_can_change")

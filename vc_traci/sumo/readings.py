@@ -15,6 +15,22 @@ FEW_ROWS = 16  # accel_of: up to this many vehicles, SUMO's getters cost less th
 ROUTE_CHECK_STEPS = 10  # every vehicle's route read at least this often (routes_can_change off)
 
 
+MOVE_TOL_M = 1e-6  # odometer off its speed by more than this: moved by someone else [m]
+
+
+def _in_new_rows(values: np.ndarray, keep, kept: int, n_new: int) -> np.ndarray:
+    """Per-row ``values`` of the last read in the rows after a membership change (``keep``:
+    the kept rows' mask, None if none left; ``n_new`` appended): NaN for the vehicles that
+    came, and for all if the last read does not match the rows it had."""
+    if keep is None and len(values) == kept:
+        last = values
+    elif keep is not None and len(values) == len(keep):
+        last = values[keep]
+    else:
+        last = np.full(kept, np.nan)
+    return np.concatenate([last, np.full(n_new, np.nan)])
+
+
 class Readings:
     """What the listener knows of every tracked vehicle this step."""
 
@@ -24,6 +40,10 @@ class Readings:
         # Speeds of the last read, in the current rows, if it was one step ago (accel_of).
         self.speed_prev: np.ndarray | None = None
         self._speed_before: np.ndarray | None = None  # ... set by a membership change
+        # Odometers of the last read [m], in the current rows (NaN: not read then): a vehicle
+        # that moved by other than its speed was moved by someone else (``moves``).
+        self.distance = np.zeros(0)
+        self._distance_before: np.ndarray | None = None
         self._read_at_s = -np.inf
         self._invalid = np.zeros(0, dtype=bool)
         self._any_invalid = False
@@ -35,14 +55,18 @@ class Readings:
         and for all if the last read does not match the rows it had (``accel_of``)."""
         kept = len(self.vc.fleet.ids) - n_new
         # (A second change in one step, a removal found by the read, applies to the first's.)
-        speed = self._speed_before if self._speed_before is not None else self.speed
-        if keep is None and len(speed) == kept:
-            last = speed
-        elif keep is not None and len(speed) == len(keep):
-            last = speed[keep]
-        else:
-            last = np.full(kept, np.nan)
-        self._speed_before = np.concatenate([last, np.full(n_new, np.nan)])
+        self._speed_before = _in_new_rows(
+            self._speed_before if self._speed_before is not None else self.speed,
+            keep,
+            kept,
+            n_new,
+        )
+        self._distance_before = _in_new_rows(
+            self._distance_before if self._distance_before is not None else self.distance,
+            keep,
+            kept,
+            n_new,
+        )
 
     def read(self) -> tuple[int, list[str], np.ndarray]:
         """Positions along the route and speeds of every tracked vehicle, this step; returns
@@ -81,8 +105,17 @@ class Readings:
         before = self._speed_before if self._speed_before is not None else self.speed
         step_ago = abs(self.vc.time_s - self._read_at_s - self.vc.dt_s) < 1e-9
         self.speed_prev = before if step_ago and len(before) == len(speed) else None
-        self._speed_before, self._read_at_s = None, self.vc.time_s
-        self.speed, self.position = speed, self.vc.fleet.base + distance
+        last = self._distance_before if self._distance_before is not None else self.distance
+        self._speed_before = self._distance_before = None
+        self._read_at_s = self.vc.time_s
+        self.speed, self.distance, self.position = speed, distance, self.vc.fleet.base + distance
+        if step_ago and len(last) == len(distance) and self.vc.control:
+            # Under SUMO's Euler update the odometer advances by exactly speed * dt (within
+            # 3e-12 m on every shipped scenario): more than MOVE_TOL_M off, the vehicle was
+            # put elsewhere (``moveTo``, ``moveToXY``, a teleport).
+            moved = np.flatnonzero(np.abs(distance - last - speed * self.vc.dt_s) > MOVE_TOL_M)
+            if len(moved):
+                self.vc.moves.on_moved(moved, last)
         return flags, route_ids, index
 
     def road(self, row: int) -> str:

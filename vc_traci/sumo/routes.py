@@ -65,23 +65,65 @@ class RouteGeometry:
                 self.foe_lanes[via] = foes
         return set(self.foe_lanes)
 
-    def _via_lanes(self, lane: str, next_edge: str) -> list[tuple[float, float]]:
-        """(length [m], speed limit [m/s]) of the internal junction lanes from ``lane`` into
-        ``next_edge``: a curve inside a junction may have a lower limit than both edges."""
+    def _via_chain(self, lane: str, next_edge: str) -> list[str]:
+        """The internal junction lanes from ``lane`` into ``next_edge``, in driving order."""
         lanes = self.api.lane
         for link in lanes.getLinks(lane):
-            succ, via = link[0], link[4]
-            if lanes.getEdgeID(succ) != next_edge:
+            if lanes.getEdgeID(link[0]) != next_edge:
                 continue
-            out, current = [], via
+            out, current = [], link[4]
             for _ in range(16):  # internal lanes chain at most a few times
                 if not current.startswith(":"):
                     break
-                out.append((lanes.getLength(current), lanes.getMaxSpeed(current)))
+                out.append(current)
                 nxt = lanes.getLinks(current)
                 current = nxt[0][0] if nxt else ""
             return out
         return []
+
+    def _via_lanes(self, lane: str, next_edge: str) -> list[tuple[float, float]]:
+        """(length [m], speed limit [m/s]) of the internal junction lanes from ``lane`` into
+        ``next_edge``: a curve inside a junction may have a lower limit than both edges."""
+        lanes = self.api.lane
+        return [
+            (lanes.getLength(via), lanes.getMaxSpeed(via))
+            for via in self._via_chain(lane, next_edge)
+        ]
+
+    def coordinate(self, info: dict, index: int, lane: str, lane_pos_m: float) -> float:
+        """Route coordinate [m] (in ``info``'s frame) of a vehicle at ``lane_pos_m`` on
+        ``lane``, ``index`` being its route index (an internal lane: the junction after it)."""
+        start = info["index_start"][index]
+        if not lane.startswith(":"):
+            return start + lane_pos_m
+        edges = info["edges"]
+        s = start + self.api.lane.getLength(f"{edges[index]}_0")
+        if index + 1 < len(edges):
+            for via in self._via_chain(f"{edges[index]}_0", edges[index + 1]):
+                if via == lane:
+                    break
+                s += self.api.lane.getLength(via)
+        return s + lane_pos_m
+
+    def lane_at(self, info: dict, s_m: float) -> tuple[str, float] | None:
+        """(lane, lane position [m]) of route coordinate ``s_m`` of ``info``; None off the
+        route. A coordinate inside a junction gives its internal lane."""
+        starts, edges = info["index_start"], info["edges"]
+        i = int(np.searchsorted(starts, s_m, side="right")) - 1
+        if i < 0:
+            return None
+        lane = f"{edges[i]}_0"
+        rest = s_m - starts[i]
+        length = self.api.lane.getLength(lane)
+        if rest <= length or i + 1 >= len(edges):
+            return (lane, rest) if rest <= length else None
+        rest -= length
+        for via in self._via_chain(lane, edges[i + 1]):
+            via_length = self.api.lane.getLength(via)
+            if rest <= via_length:
+                return via, rest
+            rest -= via_length
+        return f"{edges[i + 1]}_0", max(rest, 0.0)
 
     def _first_via(self, lane: str, next_edge: str) -> str:
         """The first junction lane of the link from ``lane`` into ``next_edge`` ("" if none)."""

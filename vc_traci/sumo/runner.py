@@ -353,6 +353,7 @@ def _simulate(scenario, out_dir, args, vc, gui, progress, stop, tidy, convoy_of,
             # This loop runs no user code: only rerouters (and the devices the listener looks
             # for) can change routes.
             options.setdefault("routes_can_change", api.rerouter.getIDCount() > 0)
+            options.setdefault("others_may_stop", False)
             listener = VirtualCouplingListener(
                 api, scenario, control=vc, colour_convoys=gui, **options
             )
@@ -477,9 +478,12 @@ def _finish(
         # way, too close to stop at SB (docs/coupling.md).
         "junction_commits": listener.authority.junction_commits if vc else None,
         # Commands on followers that the listener did not send (a user's loop), overridden;
-        # vehicles removed by someone else. Both 0 in a run of ``run``.
+        # vehicles removed or moved by someone else (a move that would close a convoy's gap
+        # is undone). All 0 in a run of ``run``.
         "foreign_commands_overridden": listener.foreign_commands,
         "vehicles_removed_by_others": listener.fleet.removed_by_others,
+        "moves_undone": listener.moves.undone,
+        "moves_kept": listener.moves.kept,
         "max_follower_decel_mps2": listener.ride.max_decel_mps2 if vc else None,
         "follower_eb_steps": listener.ride.eb_steps if vc else None,
         "max_follower_jerk_mps3": listener.ride.max_jerk_mps3 if vc else None,
@@ -500,6 +504,7 @@ def _finish(
             "fused_handed_back": dict(listener.fused.handed_back),
             "membership_events": listener.membership_events,
             "membership_wall_s": listener.membership_wall_s,
+            "membership_vehicles": listener.membership_vehicles,
             # The stepping loop alone [s] (wall_s also counts setting up and the outputs).
             "loop_wall_s": getattr(listener, "loop_wall_s", None),
             # Routes read every step (rerouters on the network), or only the watched ones'

@@ -63,6 +63,7 @@ class GetterReader:
         self._road, self._lane_pos = get("vehicle", "getRoadID"), get("vehicle", "getLanePosition")
         self._leader = get("vehicle", "getLeader")
         self.junction_foes = get("vehicle", "getJunctionFoes")
+        self.next_signals = get("vehicle", "getNextTLS")
         self.speed_of = self._speed
         self._tls_state = self.signal_state = get("trafficlight", "getRedYellowGreenState")
         self.set_speed = get("vehicle", "setSpeed")
@@ -153,6 +154,9 @@ class SubscriptionReader:
 
     def speed_of(self, vid: str) -> float:
         return self.api.vehicle.getSpeed(vid)
+
+    def next_signals(self, vid: str) -> list:
+        return self.api.vehicle.getNextTLS(vid)
 
     def read(self, ids: list[str], route_ids_of=None):
         res = self.api.vehicle.getAllSubscriptionResults()
