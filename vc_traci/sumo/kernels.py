@@ -138,7 +138,7 @@ def warm_up() -> None:
     )  # fmt: skip
     finite_extreme(one, True)
     all_within(one, one, 1.0)
-    read_checks(one, one, one, one, -1.0)
+    read_checks(one, one, one, one, -1.0, one, 0.1, 1e-6)
     _warm_up_fused()
 
 
@@ -160,16 +160,23 @@ def _warm_up_fused() -> None:
 
 
 @jit
-def read_checks(speed_mps, odometer_m, route_index, last_route_index, invalid):
+def read_checks(
+    speed_mps, odometer_m, route_index, last_route_index, invalid, last_odometer_m, dt_s, tol_m
+):
     """One pass over a step's reads (``Readings.read``): bit 0 when any speed or
     odometer is SUMO's invalid value (a vehicle in transit; valid values are >= 0), bit 1
-    when any route index dropped since the last step (a new route)."""
+    when any route index dropped since the last step (a new route), bit 2 when an odometer
+    moved by more than ``tol_m`` other than speed * ``dt_s`` since ``last_odometer_m`` (one
+    step ago, in these rows; empty: not checked)."""
     flags = 0
+    moves = len(last_odometer_m) == len(speed_mps)
     for i in range(len(speed_mps)):
         if speed_mps[i] <= invalid or odometer_m[i] <= invalid:
             flags |= 1
         if route_index[i] < last_route_index[i]:
             flags |= 2
+        if moves and abs(odometer_m[i] - last_odometer_m[i] - speed_mps[i] * dt_s) > tol_m:
+            flags |= 4
     return flags
 
 

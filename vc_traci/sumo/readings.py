@@ -16,6 +16,12 @@ ROUTE_CHECK_STEPS = 10  # every vehicle's route read at least this often (routes
 
 
 MOVE_TOL_M = 1e-6  # odometer off its speed by more than this: moved by someone else [m]
+_NONE = np.zeros(0)
+
+
+def _moved(distance, last, speed, dt_s) -> np.ndarray:
+    """Which odometers moved by more than MOVE_TOL_M other than speed * dt since ``last``."""
+    return np.abs(distance - last - speed * dt_s) > MOVE_TOL_M
 
 
 def _in_new_rows(values: np.ndarray, keep, kept: int, n_new: int) -> np.ndarray:
@@ -92,31 +98,43 @@ class Readings:
             index[rows] = some_index
         # A vehicle in transit (teleporting) reports SUMO's invalid value for all of these:
         # it becomes NaN here, so it never reaches the math or an output as a number.
+        before = self._speed_before if self._speed_before is not None else self.speed
+        step_ago = abs(self.vc.time_s - self._read_at_s - self.vc.dt_s) < 1e-9
+        last = self._distance_before if self._distance_before is not None else self.distance
+        # Under SUMO's Euler update the odometer advances by exactly speed * dt (within 3e-12 m
+        # on every shipped scenario): more than MOVE_TOL_M off, the vehicle was put elsewhere
+        # (``moveTo``, ``moveToXY``, a teleport): bit 2.
+        last = last if step_ago and len(last) == len(distance) and self.vc.control else _NONE
         if len(speed) == len(self.vc.fleet.route_index) and rk.AVAILABLE:
-            flags = rk.read_checks(speed, distance, index, self.vc.fleet.route_index, INVALID)
+            flags = rk.read_checks(
+                speed,
+                distance,
+                index,
+                self.vc.fleet.route_index,
+                INVALID,
+                last,
+                self.vc.dt_s,
+                MOVE_TOL_M,
+            )
         else:
             flags = int(bool(len(speed)) and min(speed.min(), distance.min()) <= INVALID)
             flags |= 2 * bool((index < self.vc.fleet.route_index).any())
+            if len(last):
+                flags |= 4 * bool(_moved(distance, last, speed, self.vc.dt_s).any())
         self._any_invalid = bool(flags & 1)
         if self._any_invalid:
             invalid = (speed == INVALID) | (distance == INVALID)
             speed[invalid] = distance[invalid] = np.nan
             self._invalid = invalid
-        before = self._speed_before if self._speed_before is not None else self.speed
-        step_ago = abs(self.vc.time_s - self._read_at_s - self.vc.dt_s) < 1e-9
         self.speed_prev = before if step_ago and len(before) == len(speed) else None
-        last = self._distance_before if self._distance_before is not None else self.distance
         self._speed_before = self._distance_before = None
         self._read_at_s = self.vc.time_s
         self.speed, self.distance, self.position = speed, distance, self.vc.fleet.base + distance
-        if step_ago and len(last) == len(distance) and self.vc.control:
-            # Under SUMO's Euler update the odometer advances by exactly speed * dt (within
-            # 3e-12 m on every shipped scenario): more than MOVE_TOL_M off, the vehicle was
-            # put elsewhere (``moveTo``, ``moveToXY``, a teleport).
-            moved = np.flatnonzero(np.abs(distance - last - speed * self.vc.dt_s) > MOVE_TOL_M)
-            if len(moved):
-                self.vc.moves.on_moved(moved, last)
-        return flags, route_ids, index
+        if flags & 4:
+            self.vc.moves.on_moved(
+                np.flatnonzero(_moved(distance, last, speed, self.vc.dt_s)), last
+            )
+        return flags & 3, route_ids, index
 
     def road(self, row: int) -> str:
         """The edge (or junction lane, ``:...``) the vehicle of ``row`` is on."""
