@@ -24,12 +24,15 @@ CHILD = """
 import json, sys
 from vc_traci.config import load_scenario
 from vc_traci.sumo.runner import run_scenario
-folder, out, vc, path = sys.argv[1:5]
+folder, out, vc, path, loss = sys.argv[1:6]
 fast = path == "fast"
+options = {"io": "getters" if fast else "subscriptions", "compiled": fast,
+           "resend_every_step": not fast}
+if loss == "loss":  # every packet delayed up to 1 s, 10 % lost
+    from vc_traci.control.channel import RandomDelays
+    options["delay_model"] = RandomDelays(1.0, 0.1, seed=7)
 r = run_scenario(load_scenario(folder), out, vc=vc == "vc", progress=False, round_csv=False,
-                 output_format="csv",
-                 listener_options={"io": "getters" if fast else "subscriptions",
-                                   "compiled": fast, "resend_every_step": not fast})
+                 output_format="csv", listener_options=options)
 print(json.dumps(r.summary))
 """
 
@@ -48,8 +51,9 @@ def _collisions(out: Path) -> list[tuple[str, str]]:
     return [(c.get("collider"), c.get("victim")) for c in root.iter("collision")]
 
 
-def _run(folder, out, vc=True, path="fast"):
-    return run_python_json(CHILD, folder, out, "vc" if vc else "novc", path, cwd=ROOT)
+def _run(folder, out, vc=True, path="fast", loss=False):
+    args = (folder, out, "vc" if vc else "novc", path, "loss" if loss else "none")
+    return run_python_json(CHILD, *args, cwd=ROOT)
 
 
 @pytest.mark.parametrize("x_depart_s", [4.0, 10.0, 14.0])
@@ -71,16 +75,17 @@ def test_no_collision_involves_a_follower_at_an_unsignalled_merge(tmp_path, x_de
 
 
 @pytest.mark.parametrize(
-    ("x_depart_s", "delay_s"),
-    [(-8.0, 1.0), (-2.0, 0.0), (8.0, 0.0)],
-    ids=["B_late", "tie", "A_late"],
+    ("x_depart_s", "delay_s", "loss"),
+    [(-8.0, 1.0, False), (-2.0, 0.0, False), (8.0, 0.0, False), (-4.0, 0.0, True)],
+    ids=["B_late", "tie", "A_late", "lossy"],
 )
-def test_convoys_racing_from_both_branches_with_delays(tmp_path, x_depart_s, delay_s):
-    """A convoy on each branch, every T2T link delayed or not. SUMO alone collides at each of
-    these timings (its own trains, some 1-3 times); under VC only the two SUMO-driven leaders
-    A0 and B0 may still meet (at a tie), never a follower."""
+def test_convoys_racing_from_both_branches_with_delays(tmp_path, x_depart_s, delay_s, loss):
+    """A convoy on each branch, every T2T link delayed (1 s), or every packet delayed up to
+    1 s and 10 % lost, or neither. SUMO alone collides at each of these timings (its own
+    trains, some 1-3 times); under VC only the two SUMO-driven leaders A0 and B0 may still
+    meet (at a tie), never a follower."""
     folder = _merge(tmp_path, x_depart_s, a_convoy=True, delay_s=delay_s)
-    s = _run(folder, tmp_path / "vc")
+    s = _run(folder, tmp_path / "vc", loss=loss)
     _run(folder, tmp_path / "alone", vc=False)
     with_vc, without = _collisions(tmp_path / "vc"), _collisions(tmp_path / "alone")
     assert without, "no race: SUMO alone had no collision"

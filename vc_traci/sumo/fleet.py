@@ -245,7 +245,10 @@ class Fleet:
         self.followers += added
         self._follower_set = current | set(added)
         self.vc.paths.resize(kept, len(added))
-        cols = self._f_cols = {k: v[kept] for k, v in self._f_cols.items()}
+        if len(kept) != len(old_followers):
+            cols = self._f_cols = {k: v[kept] for k, v in self._f_cols.items()}
+        else:  # nothing dropped: the columns as they are (a take would copy every row)
+            cols = self._f_cols = dict(self._f_cols)
         new = set(added)
         dirty = [f for f in self.dirty if f in self._follower_set and f not in new]
         self.dirty = set()
