@@ -300,14 +300,11 @@ class VirtualCouplingListener(StepListener):
             if get_stops(f, 1) and fleet.route_ids[fleet.row_of[f]] != "":
                 self.plans.remove_sumo_stops(f)
                 self.foreign_commands += 1
-                if f not in self._foreign_reported:
-                    self._foreign_reported.add(f)
-                    _log.warning(
-                        "%s was given a SUMO stop by someone else at t = %.1f s: removed (the "
-                        "controller drives it; stop its convoy's leader instead)",
-                        f,
-                        self.time_s,
-                    )
+                self._report_foreign(
+                    f,
+                    "%s was given a SUMO stop by someone else at t = %.1f s: removed (the "
+                    "controller drives it; stop its convoy's leader instead)",
+                )
 
     def _override_foreign_commands(self) -> None:
         """Under speed mode 0 a follower moves at exactly the speed last commanded; moving at
@@ -328,17 +325,21 @@ class VirtualCouplingListener(StepListener):
         if not self._others_may_stop:  # (a stop would keep it off its command)
             self._override_foreign_stops(ids)
         for f in ids:
-            if f not in self._foreign_reported:
-                self._foreign_reported.add(f)
-                _log.warning(
-                    "%s was commanded by someone else at t = %.1f s (speed %.3f m/s, commanded "
-                    "%.3f m/s): overridden",
-                    f,
-                    self.time_s,
-                    float(v[self.fleet.followers.index(f)]),
-                    float(sent[self.fleet.followers.index(f)]),
-                )
+            j = self.fleet.followers.index(f) if f not in self._foreign_reported else 0
+            self._report_foreign(
+                f,
+                "%s was commanded by someone else at t = %.1f s (speed %.3f m/s, commanded "
+                "%.3f m/s): overridden",
+                float(v[j]),
+                float(sent[j]),
+            )
         self._resend.update(ids)
+
+    def _report_foreign(self, f: str, message: str, *args) -> None:
+        """A logging warning, once per follower: ``message`` % (f, time, *args)."""
+        if f not in self._foreign_reported:
+            self._foreign_reported.add(f)
+            _log.warning(message, f, self.time_s, *args)
 
     def resend(self, vids) -> None:
         """SUMO dropped these vehicles' speed commands (a new route): send them again."""
