@@ -560,7 +560,7 @@ MUTANTS = [
            "every move is undone, also those that open a gap",
            tests=("tests/test_sumo_user_loop.py",)),
     Mutant("moves-unseen", RD,
-           "            if len(moved):\n", "            if False:\n",
+           "        if flags & 4:\n", "        if False:\n",
            "a vehicle moved by someone else goes unseen (its odometer-based position is wrong)",
            tests=("tests/test_sumo_user_loop.py",)),
     Mutant("plugin-foreign-stops-kept", PL,
