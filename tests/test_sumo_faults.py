@@ -67,6 +67,19 @@ def test_listener_refuses_a_sumo_that_teleports(straight_scenario):
         api.close()
 
 
+def test_listener_refuses_the_ballistic_update(straight_scenario):
+    """The Rail model and the moved-train check (odometer += speed * dt) need SUMO's Euler
+    update: a SUMO started with step-method.ballistic is a one-line ConfigError."""
+    scenario = load_scenario(straight_scenario)
+    args = ["-c", str(scenario.sumocfg), "--no-warnings", "true", "--time-to-teleport", "-1"]
+    api = connection.start([*args, "--step-method.ballistic", "true"])
+    try:
+        with pytest.raises(ConfigError, match="step-method.ballistic"):
+            VirtualCouplingListener(api, scenario)
+    finally:
+        api.close()
+
+
 def test_invalid_values_of_teleporting_trains_never_reach_outputs(tmp_path):
     """The --no-vc baseline with quick teleports: vehicles in transit report SUMO's invalid
     value; it must not appear in the trajectory or summary.json."""

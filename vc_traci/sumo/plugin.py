@@ -96,6 +96,21 @@ def _check_no_teleports(api, source: str | None = None) -> None:
             )
 
 
+def _check_euler_update(api, source: str | None = None) -> None:
+    """The Rail model, and the listener's test for trains moved by someone else (an odometer
+    advances by exactly speed * dt a step), need SUMO's default semi-implicit Euler update."""
+    try:
+        ballistic = str(api.simulation.getOption("step-method.ballistic")).lower() == "true"
+    except api.TraCIException:
+        return
+    if ballistic:
+        raise ConfigError(
+            "step-method.ballistic",
+            "is true: SUMO's Rail model and vc_traci need the default Euler update; remove it",
+            source,
+        )
+
+
 def _part(part: str, name: str, doc: str | None = None) -> property:
     """A read-only attribute of the listener that lives in one of its parts."""
     return property(lambda self: getattr(getattr(self, part), name), doc=doc)
@@ -142,6 +157,7 @@ class VirtualCouplingListener(StepListener):
         self.io = vehicle_io.make_reader(api, io)
         if control:
             _check_no_teleports(api, str(scenario.sumocfg))
+            _check_euler_update(api, str(scenario.sumocfg))
         # sumo-gui: every train of a convoy in its convoy's colour (the view's "given colour").
         colour_of = {}
         if colour_convoys:
