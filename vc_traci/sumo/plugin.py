@@ -335,13 +335,14 @@ class VirtualCouplingListener(StepListener):
         foreign = (v != sent) & (sent == sent) & (v == v)
         if not foreign.any():
             return
-        ids = [self.fleet.followers[j] for j in np.flatnonzero(foreign).tolist()]
-        ids = [f for f in ids if f not in self._resend]  # SUMO dropped it: a new route
+        fol = self.fleet.followers
+        # (Not those whose command SUMO dropped: a new route.)
+        rows = [j for j in np.flatnonzero(foreign).tolist() if fol[j] not in self._resend]
+        ids = [fol[j] for j in rows]
         self.foreign_commands += len(ids)
         if not self._others_may_stop:  # (a stop would keep it off its command)
             self._override_foreign_stops(ids)
-        for f in ids:
-            j = self.fleet.followers.index(f) if f not in self._foreign_reported else 0
+        for j, f in zip(rows, ids, strict=True):
             self._report_foreign(
                 f,
                 "%s was commanded by someone else at t = %.1f s (speed %.3f m/s, commanded "

@@ -125,13 +125,6 @@ class RouteGeometry:
             rest -= via_length
         return f"{edges[i + 1]}_0", max(rest, 0.0)
 
-    def _first_via(self, lane: str, next_edge: str) -> str:
-        """The first junction lane of the link from ``lane`` into ``next_edge`` ("" if none)."""
-        for link in self.api.lane.getLinks(lane):
-            if self.api.lane.getEdgeID(link[0]) == next_edge:
-                return link[4]
-        return ""
-
     def station_positions(self) -> dict[str, float]:
         """Station id -> platform end coordinate on the first route seen that serves it [m]."""
         positions: dict[str, float] = {}
@@ -172,7 +165,7 @@ class RouteGeometry:
                 if sig is not None:
                     signals.append((s, *sig))
                 elif self.conflict_vias:
-                    via = self._first_via(lane, edges[i + 1])
+                    via = next(iter(self._via_chain(lane, edges[i + 1])), "")
                     if via in self.conflict_vias:
                         junctions.append(s)
                         junction_vias.append(via)
