@@ -22,7 +22,7 @@ Definitions (SI, seconds):
   For independent trains (every train its own convoy) this is ``3600 (n - 1) / (t_n - t_1)``.
   The old estimator ``3600 (n - 1) / (t_last - t_first)`` over all trains is biased for convoy
   traffic: it spans k cycles but counts the k n_c - 1 intervals of k convoys of n_c trains
-  (metro_line: 38.0 trains/h for a timetable of 36). A rate from fewer than ``min_passes``
+  (metro_line_one_way: 38.0 trains/h for a timetable of 36). A rate from fewer than ``min_passes``
   passes is flagged (``reliable`` false): it is reported but not plotted as a bar.
 - Line capacity: the bottleneck station's rate, i.e. the lowest trains_per_h among the
   reliable stations (:func:`line_capacity`).
@@ -229,28 +229,41 @@ def station_summary(
     return out
 
 
-def line_capacity(stations: list[dict]) -> dict:
-    """The bottleneck: the station with the lowest trains_per_h among the reliable ones (all
-    stations with a rate when none is reliable; then ``reliable`` is false)."""
-    rated = [s for s in stations if s.get("trains_per_h") is not None]
+def line_capacity(stations: list[dict], turnbacks: list[dict] | None = None) -> dict:
+    """The bottleneck: the place with the lowest trains_per_h among the reliable ones (all
+    places with a rate when none is reliable; then ``reliable`` is false), over the stations
+    and the turnbacks (each reversal a pass). ``bottleneck_kind`` says which it is; ``tied``
+    lists every place whose rate is above the lowest by less than one pass in its window
+    (3600 / window_s trains/h, the resolution of a count): a line that runs at one rate end
+    to end ties everywhere, and its bottleneck is then its timetable rather than a place. On
+    a tie a turnback comes first: every station after it inherits its rate."""
+    places = [dict(s, kind="station", place=s["station"]) for s in stations]
+    places += [dict(t, kind="turnback", place=t["turnback"]) for t in turnbacks or []]
+    rated = [s for s in places if s.get("trains_per_h") is not None]
     pool = [s for s in rated if s.get("reliable")] or rated
     if not pool:
         return {
             "bottleneck_station": None,
+            "bottleneck_kind": None,
             "trains_per_h": None,
             "convoys_per_h": None,
             "passes": 0,
             "window_s": 0.0,
             "reliable": False,
+            "tied": [],
         }
-    b = min(pool, key=lambda s: s["trains_per_h"])
+    low = min(s["trains_per_h"] for s in pool)
+    tied = [s for s in pool if s["trains_per_h"] - low < 3600.0 / max(s["window_s"], 1e-9) - 1e-9]
+    b = min(tied, key=lambda s: (s["kind"] != "turnback", s["trains_per_h"]))
     return {
-        "bottleneck_station": b["station"],
+        "bottleneck_station": b["place"],
+        "bottleneck_kind": b["kind"],
         "trains_per_h": b["trains_per_h"],
         "convoys_per_h": b["convoys_per_h"],
         "passes": b["passes"],
         "window_s": b["window_s"],
         "reliable": bool(b.get("reliable")),
+        "tied": [s["place"] for s in tied],
     }
 
 

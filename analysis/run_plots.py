@@ -67,11 +67,28 @@ def plot_train_graph(
     run_dir: Path, path: Path | None = None, title: str = "", summary: dict | None = None
 ) -> Path | None:
     """Distance along the line [km] against time [min] for every train, coloured by convoy
-    (a legend names them), stations as dotted lines."""
-    traj, partial = _read_trajectory(run_dir, ["time", "train", "position"])
+    (a legend names them), stations as dotted lines. On a line whose trains turn back
+    (reversals in the run), the distance is the x coordinate on the network (the chainage of
+    a line laid out along x), so that both directions share one chart: a train runs up, turns
+    back (a triangle at each reversal) and runs down again, each platform at its own x."""
+    summary = summary if summary is not None else _summary(run_dir)
+    reverses = bool((summary.get("turnbacks") or {}).get("reversals"))
+    columns = ["time", "train", "position"] + (["edge", "lane_pos"] if reverses else [])
+    traj, partial = _read_trajectory(run_dir, columns)
     if traj is None:
         return None
-    summary = summary if summary is not None else _summary(run_dir)
+    stations = [
+        (st["station"], st["position_m"])
+        for st in summary.get("stations", [])
+        if st.get("position_m") is not None
+    ]
+    y, ylabel = traj["position"], "distance along the route [km]"
+    if reverses:
+        on_net = _network_x(traj, summary)
+        if on_net is not None:
+            traj, places = on_net
+            y, ylabel = traj["x"], "x on the network (chainage) [km]"
+            stations = [(sid, places[sid]) for sid, _ in stations if sid in places]
     convoy_of = _convoy_of(summary)
     traj["convoy"] = [convoy_of.get(t, t) for t in traj["train"]]
     convoys = list(dict.fromkeys(traj["convoy"]))
@@ -83,17 +100,35 @@ def plot_train_graph(
         if convoy not in labelled and len(labelled) < MAX_LEGEND:
             label = convoy
             labelled.add(convoy)
-        ax.plot(g["time"] / 60.0, g["position"] / 1000.0, lw=0.7, color=colour[convoy], label=label)
-    for st in summary.get("stations", []):
-        if st.get("position_m") is not None:
-            y = st["position_m"] / 1000.0
-            ax.axhline(y, color="0.6", lw=0.5, ls=":")
-            ax.text(0, y, st["station"], fontsize=7, va="bottom", color="0.3")
-    ax.set(
-        xlabel="time [min]",
-        ylabel="distance along the route [km]",
-        title=f"Train graph {title}{partial}".strip(),
-    )
+        ax.plot(g["time"] / 60.0, y[g.index] / 1000.0, lw=0.7, color=colour[convoy], label=label)
+    if reverses and "x" in traj:
+        turns = find_table(run_dir, "turnbacks", partial=False)
+        events = read_table(run_dir, "turnbacks", partial=False) if turns else None
+        by_train = {t: g for t, g in traj.groupby("train")}
+        ts, xs = [], []
+        for r in [] if events is None else events.itertuples():
+            g = by_train.get(r.train)
+            if g is not None and not g.empty:
+                k = int(np.argmin(np.abs(g["time"].to_numpy() - r.time)))
+                ts.append(r.time / 60.0)
+                xs.append(g["x"].iloc[k] / 1000.0)
+        ax.scatter(ts, xs, marker="<", s=14, color="0.25", zorder=3, label=f"reversal ({len(ts)})")
+    for k, (sid, at_m) in enumerate(stations):
+        ax.axhline(at_m / 1000.0, color="0.6", lw=0.5, ls=":")
+        # Two directions: the platforms of the way back (the second half of them in route
+        # order) labelled at the right, the others at the left.
+        right = reverses and k >= len(stations) / 2
+        ax.text(
+            1.0 if right else 0.0,
+            at_m / 1000.0,
+            sid,
+            fontsize=7,
+            va="bottom",
+            ha="right" if right else "left",
+            color="0.3",
+            transform=ax.get_yaxis_transform(),
+        )
+    ax.set(xlabel="time [min]", ylabel=ylabel, title=f"Train graph {title}{partial}".strip())
     ax.grid(alpha=0.2)
     more = len(convoys) - len(labelled)
     ax.legend(
@@ -198,13 +233,44 @@ def _x_on_lane(shape: np.ndarray, length: float, pos: float) -> float:
     return float(np.interp(min(max(s, 0.0), total), cum, shape[:, 0]))
 
 
+def _network_x(traj, summary: dict):
+    """(the trajectory samples on a known lane with their x coordinate [m] in column ``x``,
+    {stopping place id: x of its far end [m]}) from the scenario's net and additional files;
+    None where the scenario cannot be read (a run folder moved away from it)."""
+    import xml.etree.ElementTree as ET
+
+    from vc_traci.config import find_scenario, read_sumocfg
+    from vc_traci.errors import ConfigError
+
+    try:
+        folder = find_scenario(summary["scenario"])
+        cfg = next(Path(folder).glob("*.sumocfg"))
+        files = read_sumocfg(cfg, str(cfg))
+        shapes = _lane_shapes(files["net-file"][0])
+        places = {}
+        for add in files.get("additional-files", []):
+            for el in ET.parse(add).getroot():
+                edge = (el.get("lane") or "").rpartition("_")[0]
+                if el.tag in ("trainStop", "busStop") and edge in shapes:
+                    places[el.get("id")] = _x_on_lane(
+                        *shapes[edge], float(el.get("endPos", shapes[edge][1]))
+                    )
+    except (KeyError, StopIteration, OSError, ValueError, ET.ParseError, ConfigError):
+        return None
+    traj = traj[traj["edge"].isin(shapes.keys())].copy()
+    traj["x"] = [
+        _x_on_lane(*shapes[e], p) for e, p in zip(traj["edge"], traj["lane_pos"], strict=True)
+    ]
+    return traj, places
+
+
 def plot_coupling_graph(
     run_dir: Path, path: Path | None = None, summary: dict | None = None
 ) -> Path | None:
     """For runs with couplings (the couplings table): every train's x coordinate on the network
     [km] against time [min], coloured by the edge it started on (its branch), couplings as
     green and decouplings as red triangles: convoys forming where branches merge and splitting
-    before they part. On a line laid out along x (metro_line, y_line) x is the chainage."""
+    before they part. On a line laid out along x (metro_line_one_way, y_line) x is the chainage."""
     if find_table(run_dir, "couplings", partial=False) is None:
         return None
     events = read_table(run_dir, "couplings", partial=False)
@@ -213,19 +279,10 @@ def plot_coupling_graph(
     traj, partial = _read_trajectory(run_dir, ["time", "train", "edge", "lane_pos"])
     # ``run`` draws before it writes summary.json: it passes the summary.
     summary = summary if summary is not None else _summary(run_dir)
-    from vc_traci.config import find_scenario, read_sumocfg
-
-    try:
-        folder = find_scenario(summary["scenario"])
-        cfg = next(Path(folder).glob("*.sumocfg"))
-        net = read_sumocfg(cfg, str(cfg))["net-file"][0]
-    except (KeyError, StopIteration, OSError, ValueError):
+    on_net = _network_x(traj, summary)
+    if on_net is None:
         return None
-    shapes = _lane_shapes(net)
-    traj = traj[traj["edge"].isin(shapes.keys())].copy()
-    traj["x"] = [
-        _x_on_lane(*shapes[e], p) for e, p in zip(traj["edge"], traj["lane_pos"], strict=True)
-    ]
+    traj = on_net[0]
     first_edge = traj.groupby("train", sort=False)["edge"].first()
     branches = list(dict.fromkeys(first_edge))
     hues = plt.cm.tab10.colors

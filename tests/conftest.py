@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-METRO = ROOT / "sumo_scenarios" / "metro_line"
+METRO = ROOT / "sumo_scenarios" / "metro_line_one_way"
 
 STRAIGHT_NODES = """<nodes>
   <node id="A" x="0" y="0"/>
@@ -190,7 +190,7 @@ def straight_scenario(tmp_path_factory) -> Path:
 
 @pytest.fixture
 def metro_copy(tmp_path) -> Path:
-    """A private copy of the metro_line scenario to break in tests."""
-    dst = tmp_path / "metro_line"
+    """A private copy of the metro_line_one_way scenario to break in tests."""
+    dst = tmp_path / "metro_line_one_way"
     shutil.copytree(METRO, dst)
     return dst

@@ -2,6 +2,7 @@
 
 import dataclasses
 import json
+import math
 import subprocess
 import sys
 
@@ -52,8 +53,10 @@ def test_bench_scale_cli_json(tmp_path):
     assert proc.returncode == 0, proc.stderr
     result = json.loads(proc.stdout.strip().splitlines()[-1])
     assert list(result) == ["12"]
-    for key in ("bare", "floor", "no_vc", "vc", "us_per_follower_step"):
+    for key in ("bare", "floor", "no_vc", "vc"):
         assert isinstance(result["12"][key], float) and result["12"][key] > 0
+    # A difference of two wall times: on a busy machine it can come out below 0.
+    assert math.isfinite(result["12"]["us_per_follower_step"])
     assert result["12"]["collisions"] == 0
     # The replay of the VC run's commands ends where the VC run did (same odometers): the
     # floor is the same run without the reads and the controller.

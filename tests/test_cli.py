@@ -80,19 +80,26 @@ BAD_OPTIONS = {
         "argument --repeats: must be >= 1",
     ),
     "compare_passes_one": (
-        ["compare", "sumo_scenarios/metro_line", "--out", "{out}", "--passes", "1"],
+        ["compare", "sumo_scenarios/metro_line_one_way", "--out", "{out}", "--passes", "1"],
         "argument --passes: must be >= 2",
     ),
     "compare_warmup_inf": (
-        ["compare", "sumo_scenarios/metro_line", "--out", "{out}", "--warmup", "inf"],
+        ["compare", "sumo_scenarios/metro_line_one_way", "--out", "{out}", "--warmup", "inf"],
         "argument --warmup: must be finite",
     ),
     "compare_sizes_zero": (
-        ["compare", "sumo_scenarios/metro_line", "--out", "{out}", "--sizes", "0-3"],
+        ["compare", "sumo_scenarios/metro_line_one_way", "--out", "{out}", "--sizes", "0-3"],
         "argument --sizes: convoy sizes must be in 1..20",
     ),
     "sweep_workers_zero": (
-        ["sweep", "sumo_scenarios/metro_line/sweep.toml", "--out", "{out}", "--workers", "0"],
+        [
+            "sweep",
+            "sumo_scenarios/metro_line_one_way/sweep.toml",
+            "--out",
+            "{out}",
+            "--workers",
+            "0",
+        ],
         "argument --workers: must be >= 1",
     ),
 }
@@ -115,10 +122,10 @@ def test_bad_numeric_option_is_one_line_exit_2(case, tmp_path, capsys):
 
 
 OUT_COMMANDS = {
-    "run": ["run", "sumo_scenarios/metro_line", "--no-progress"],
+    "run": ["run", "sumo_scenarios/metro_line_one_way", "--no-progress"],
     "paper": ["paper"],
-    "compare": ["compare", "sumo_scenarios/metro_line", "--no-progress"],
-    "sweep": ["sweep", "sumo_scenarios/metro_line/sweep.toml", "--no-progress"],
+    "compare": ["compare", "sumo_scenarios/metro_line_one_way", "--no-progress"],
+    "sweep": ["sweep", "sumo_scenarios/metro_line_one_way/sweep.toml", "--no-progress"],
     "safety-table": ["safety-table", "--no-sumo", "--no-progress"],
 }
 

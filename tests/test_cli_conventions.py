@@ -70,7 +70,7 @@ def test_run_accepts_the_sumocfg_and_writes_provenance_and_figures(metro_copy, t
 
 def test_runs_from_any_directory_with_a_shipped_scenario_name(tmp_path, monkeypatch, capsys):
     monkeypatch.chdir(tmp_path)
-    assert main(["run", "metro_line", "--out", "o", "--end", "30", "--no-plots"]) == 0
+    assert main(["run", "metro_line_one_way", "--out", "o", "--end", "30", "--no-plots"]) == 0
     assert (tmp_path / "o" / "summary.json").is_file()
 
 
@@ -98,7 +98,16 @@ def test_gui_without_a_display_fails_fast_with_one_line(metro_copy, tmp_path):
 def test_bad_sumo_args_are_one_line(sumo_args, says, tmp_path, capsys):
     try:
         code = main(
-            ["run", "metro_line", "--end", "10", "--out", str(tmp_path), "--sumo-args", sumo_args]
+            [
+                "run",
+                "metro_line_one_way",
+                "--end",
+                "10",
+                "--out",
+                str(tmp_path),
+                "--sumo-args",
+                sumo_args,
+            ]
         )
     except SystemExit as exit_:  # argparse's own usage errors
         code = exit_.code
@@ -111,6 +120,16 @@ def test_bad_sumo_args_are_one_line(sumo_args, says, tmp_path, capsys):
 def test_sumo_args_reach_sumo(tmp_path):
     fcd = tmp_path / "fcd.xml"
     out = tmp_path / "out"
-    args = ["run", "metro_line", "--end", "20", "--out", str(out), "--no-plots", "--seed", "3"]
+    args = [
+        "run",
+        "metro_line_one_way",
+        "--end",
+        "20",
+        "--out",
+        str(out),
+        "--no-plots",
+        "--seed",
+        "3",
+    ]
     assert main([*args, "--sumo-args", f"--fcd-output {fcd}"]) == 0
     assert fcd.is_file() and "<fcd-export" in fcd.read_text()

@@ -1,4 +1,4 @@
-"""compare on short saturated metro_line runs, like for like, and analysis redrawing it."""
+"""compare on short saturated metro_line_one_way runs, like for like, and analysis redrawing it."""
 
 import pandas as pd
 import pytest

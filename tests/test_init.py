@@ -19,7 +19,8 @@ SCENARIOS = ROOT / "sumo_scenarios"
 
 
 def copy_without_vc_toml(tmp_path, *names) -> list[Path]:
-    """Copies of shipped scenarios (side by side: metro_mixed uses ../metro_line's files)."""
+    """Copies of shipped scenarios (side by side: metro_mixed uses ../metro_line_one_way's
+    files)."""
     out = []
     for name in names:
         dst = tmp_path / name
@@ -29,8 +30,8 @@ def copy_without_vc_toml(tmp_path, *names) -> list[Path]:
     return out
 
 
-def test_init_then_run_on_metro_line(tmp_path, capsys):
-    (folder,) = copy_without_vc_toml(tmp_path, "metro_line")
+def test_init_then_run_on_metro_line_one_way(tmp_path, capsys):
+    (folder,) = copy_without_vc_toml(tmp_path, "metro_line_one_way")
     assert main(["init", str(folder)]) == 0
     printed = capsys.readouterr().out
     assert printed.strip() == (
@@ -62,7 +63,7 @@ def test_init_then_run_on_metro_line(tmp_path, capsys):
 
 
 def test_init_refuses_to_overwrite_without_force(tmp_path, capsys):
-    (folder,) = copy_without_vc_toml(tmp_path, "metro_line")
+    (folder,) = copy_without_vc_toml(tmp_path, "metro_line_one_way")
     (folder / "vc.toml").write_text("# mine\n")
     assert main(["init", str(folder)]) == 2
     err = capsys.readouterr().err.strip()
@@ -74,7 +75,7 @@ def test_init_refuses_to_overwrite_without_force(tmp_path, capsys):
 
 
 def test_init_on_metro_mixed_derives_its_shipped_trains(tmp_path):
-    line, mixed = copy_without_vc_toml(tmp_path, "metro_line", "metro_mixed")
+    line, mixed = copy_without_vc_toml(tmp_path, "metro_line_one_way", "metro_mixed")
     assert main(["init", str(mixed)]) == 0
     derived = tomllib.loads((mixed / "vc.toml").read_text())["trains"]
     shipped = tomllib.loads((SCENARIOS / "metro_mixed" / "vc.toml").read_text())["trains"]
@@ -93,7 +94,7 @@ def test_init_on_metro_mixed_derives_its_shipped_trains(tmp_path):
 def test_init_groups_ids_without_dots_by_route_and_depart(tmp_path, capsys):
     """Ids with no ``.``: explicit convoys of vehicles with the same route and depart time,
     leader = largest departPos whatever the file order; a vehicle alone stays out."""
-    (folder,) = copy_without_vc_toml(tmp_path, "metro_line")
+    (folder,) = copy_without_vc_toml(tmp_path, "metro_line_one_way")
     routes = folder / "metro.rou.xml"
     text = routes.read_text()
     text = re.sub(r'(?s)\s*<vehicle id="c11\.[12]".*?</vehicle>', "", text)  # c11.0 alone
@@ -117,7 +118,7 @@ def test_init_groups_ids_without_dots_by_route_and_depart(tmp_path, capsys):
 
 
 def test_init_without_a_single_sumocfg_is_one_line(tmp_path, capsys):
-    (folder,) = copy_without_vc_toml(tmp_path, "metro_line")
+    (folder,) = copy_without_vc_toml(tmp_path, "metro_line_one_way")
     shutil.copy(folder / "metro.sumocfg", folder / "other.sumocfg")
     assert main(["init", str(folder)]) == 2
     err = capsys.readouterr().err.strip()

@@ -91,7 +91,7 @@ def _timetable(n_convoys, size, period_s, within_s, offset_s=0.0):
 
 
 def test_convoy_timetable_rate_is_the_timetabled_rate_not_the_biased_one():
-    # metro_line's timetable: 12 convoys of 3 every 300 s, trains 8 s apart in a convoy.
+    # metro_line_one_way's timetable: 12 convoys of 3 every 300 s, trains 8 s apart in a convoy.
     passes, convoy_of = _timetable(12, 3, 300.0, 8.0)
     (s,) = metrics.station_summary(passes, convoy_of, ["S"])
     assert s["trains_per_h"] == pytest.approx(36.0) and s["convoys_per_h"] == pytest.approx(12.0)
@@ -137,6 +137,30 @@ def test_few_passes_are_flagged_and_the_bottleneck_skips_them():
     cap = metrics.line_capacity(metrics.station_summary(passes, {}, ["A", "B"], min_passes=50))
     assert cap["bottleneck_station"] == "A" and not cap["reliable"]
     assert metrics.line_capacity([])["bottleneck_station"] is None
+
+
+def test_a_turnback_is_a_place_of_the_line_and_ties_are_named():
+    """A turnback's reversals are its passes: slower than every station, it is the
+    bottleneck (kind turnback); at the stations' rate it ties with them and comes first (the
+    stations after it inherit its rate); stations at one rate all tie."""
+    fast, _ = _timetable(25, 1, 100.0, 0.0)  # 36/h
+    slow, _ = _timetable(13, 1, 200.0, 0.0)  # 18/h
+    stations = metrics.station_summary(
+        pd.concat([fast.assign(station="A"), fast.assign(station="B")]), {}, ["A", "B"]
+    )
+    (pocket,) = metrics.station_summary(slow.assign(station="pE"), {}, ["pE"])
+    pocket["turnback"] = pocket.pop("station")
+    cap = metrics.line_capacity(stations, [pocket])
+    assert (cap["bottleneck_station"], cap["bottleneck_kind"]) == ("pE", "turnback")
+    assert cap["trains_per_h"] == pytest.approx(18.0) and cap["tied"] == ["pE"]
+    (same,) = metrics.station_summary(fast.assign(station="pE"), {}, ["pE"])
+    same["turnback"] = same.pop("station")
+    cap = metrics.line_capacity(stations, [same])
+    assert (cap["bottleneck_station"], cap["bottleneck_kind"]) == ("pE", "turnback")
+    assert cap["tied"] == ["A", "B", "pE"]
+    cap = metrics.line_capacity(stations)
+    assert (cap["bottleneck_station"], cap["bottleneck_kind"]) == ("A", "station")
+    assert cap["tied"] == ["A", "B"]
 
 
 def test_warm_up_is_the_first_pass_at_the_last_station():

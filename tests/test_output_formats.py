@@ -1,7 +1,7 @@
 """A run's tables in both output formats (vc.toml's ``output_format``, ``run --format``):
 parquet (the default, values as computed) and CSV (rounded to physical precision, or not with
 ``round_csv=False``) hold the same tables, and one reader (:func:`vc_traci.outputs.read_table`)
-reads either. Real SUMO runs of metro_line (libsumo)."""
+reads either. Real SUMO runs of metro_line_one_way (libsumo)."""
 
 import json
 from dataclasses import replace
@@ -30,7 +30,7 @@ from vc_traci.sumo import streams
 from vc_traci.sumo.runner import run_scenario
 
 ROOT = Path(__file__).resolve().parents[1]
-METRO = ROOT / "sumo_scenarios" / "metro_line"
+METRO = ROOT / "sumo_scenarios" / "metro_line_one_way"
 END_S = 600.0
 # What differs between two runs of one scenario: timing.
 TIMING = {"wall_s", "realtime_factor", "perf"}
@@ -38,7 +38,7 @@ TIMING = {"wall_s", "realtime_factor", "perf"}
 
 @pytest.fixture(scope="module")
 def runs(tmp_path_factory):
-    """metro_line for 600 s, written as parquet, as rounded CSV and as unrounded CSV."""
+    """metro_line_one_way for 600 s, written as parquet, as rounded CSV and as unrounded CSV."""
     root = tmp_path_factory.mktemp("formats")
     scenario = replace(load_scenario(METRO), end_s=END_S)
     out = {}

@@ -1,4 +1,5 @@
-"""lengthen_platforms on metro_line: real netconvert, then one train through the rebuilt net."""
+"""lengthen_platforms on metro_line_one_way: real netconvert, then one train through the
+rebuilt net."""
 
 import shutil
 import subprocess
@@ -10,13 +11,13 @@ import pytest
 from vc_traci.errors import ConfigError
 from vc_traci.sumo.platforms import lengthen_platforms
 
-METRO = Path(__file__).resolve().parents[1] / "sumo_scenarios" / "metro_line"
+METRO = Path(__file__).resolve().parents[1] / "sumo_scenarios" / "metro_line_one_way"
 STATIONS = [f"S{i:02d}" for i in range(1, 13)]
 
 
 @pytest.fixture
 def metro(tmp_path):
-    d = tmp_path / "metro_line"
+    d = tmp_path / "metro_line_one_way"
     shutil.copytree(METRO, d)
     routes = ET.parse(d / "metro.rou.xml").getroot()
     return d, routes, routes.find("route").get("edges").split()

@@ -6,7 +6,7 @@ from pathlib import Path
 
 from conftest import run_python_json
 
-SCENARIO = Path(__file__).resolve().parents[1] / "sumo_scenarios" / "metro_line"
+SCENARIO = Path(__file__).resolve().parents[1] / "sumo_scenarios" / "metro_line_one_way"
 
 CHILD = textwrap.dedent(
     """

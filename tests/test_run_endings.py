@@ -77,10 +77,20 @@ def blocked(straight_scenario, tmp_path):
 
 
 def test_end_overrides_the_scenario(tmp_path):
-    """metro_line ends at 7200 s in its sumocfg; --end 60 stops at 60 s."""
+    """metro_line_one_way ends at 7200 s in its sumocfg; --end 60 stops at 60 s."""
     out = tmp_path / "out"
     proc = subprocess.run(
-        [sys.executable, "-m", "vc_traci", "run", "metro_line", "--out", str(out), "--end", "60"]
+        [
+            sys.executable,
+            "-m",
+            "vc_traci",
+            "run",
+            "metro_line_one_way",
+            "--out",
+            str(out),
+            "--end",
+            "60",
+        ]
         + ["--no-plots", "--no-progress"],
         capture_output=True,
         text=True,
@@ -164,7 +174,7 @@ def test_long_dwell_and_empty_network_are_no_deadlock(straight_scenario, tmp_pat
 
 def _start(out: Path, fmt: str = "parquet"):
     return subprocess.Popen(
-        [sys.executable, "-m", "vc_traci", "run", "metro_line", "--out", str(out)]
+        [sys.executable, "-m", "vc_traci", "run", "metro_line_one_way", "--out", str(out)]
         + ["--no-plots", "--no-progress", "--format", fmt],
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,

@@ -1,4 +1,4 @@
-"""Saturated scenarios and the theory on inputs SUMO accepts but metro_line does not use:
+"""Saturated scenarios and the theory on inputs SUMO accepts but metro_line_one_way does not use:
 keyword and negative departPos, trainStops without endPos."""
 
 import re
@@ -13,7 +13,7 @@ from vc_traci.errors import ConfigError
 from vc_traci.studies import theory
 from vc_traci.studies.capacity import write_saturated_scenario
 
-METRO = Path(__file__).resolve().parents[1] / "sumo_scenarios" / "metro_line"
+METRO = Path(__file__).resolve().parents[1] / "sumo_scenarios" / "metro_line_one_way"
 
 
 @pytest.fixture

@@ -454,10 +454,11 @@ def test_tau_large_but_finite_is_valid(metro_copy):
 
 
 def test_shipped_scenario_leaders_and_lengths_are_consistent():
-    """metro_line: vType metro (decel 1.5, emergencyDecel 1.8, length 100) matches [train]."""
+    """metro_line_one_way: vType metro (decel 1.5, emergencyDecel 1.8, length 100) matches
+    [train]."""
     from vc_traci.config import load_scenario
 
-    s = load_scenario("sumo_scenarios/metro_line")
+    s = load_scenario("sumo_scenarios/metro_line_one_way")
     vt = s.vtypes["metro"]
     assert (vt.decel, vt.emergency_decel, vt.length_m) == (1.5, 1.8, 100.0)
     assert vt.emergency_decel <= s.train.emergency_brake

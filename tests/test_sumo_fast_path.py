@@ -27,7 +27,10 @@ r = run_scenario(s, out, progress=False, round_csv=False, output_format="csv",
                                    "resend_every_step": compiled != "1"})
 print(json.dumps(r.summary))
 """
-TABLES = ("trajectory.csv", "stations.csv", "headways.csv", "passes.csv", "couplings.csv")
+TABLES = (
+    "trajectory.csv", "stations.csv", "headways.csv", "passes.csv", "couplings.csv",
+    "turnbacks.csv",
+)  # fmt: skip
 SAME = ("wall_s", "realtime_factor", "provenance", "perf")
 
 
@@ -50,7 +53,7 @@ def _assert_same(tmp_path, folder, end_s):
 
 def test_metro_line_fast_path_is_the_reference(tmp_path):
     """Through the delay episode (950-1020 s: the channel's queue) and the convoys' stops."""
-    s = _assert_same(tmp_path, ROOT / "sumo_scenarios" / "metro_line", 1100.0)
+    s = _assert_same(tmp_path, ROOT / "sumo_scenarios" / "metro_line_one_way", 1100.0)
     assert s["collisions"] == 0 and s["perf"]["follower_steps"] > 40_000
     assert s["perf"]["fused_steps"] > 1000  # the fused step ran, and gave the same run
 
@@ -104,8 +107,9 @@ print(json.dumps({"compared": compared, "differ": differ, "computed_steps": comp
 
 def test_accelerations_from_speeds_are_sumos_bit_for_bit(tmp_path):
     """The getter path computes each vehicle's acceleration as (v - v_before) / dt instead of
-    asking SUMO: on metro_line (departures, stops, convoys) it equals getAcceleration exactly."""
-    r = run_python_json(ACCEL_CHILD, ROOT / "sumo_scenarios" / "metro_line", cwd=tmp_path)
+    asking SUMO: on metro_line_one_way (departures, stops, convoys) it equals getAcceleration
+    exactly."""
+    r = run_python_json(ACCEL_CHILD, ROOT / "sumo_scenarios" / "metro_line_one_way", cwd=tmp_path)
     assert r["computed_steps"] > 8000 and r["compared"] > 50000
     assert r["differ"] == 0
 
@@ -125,11 +129,15 @@ print(json.dumps(r.summary))
 
 def test_signal_states_by_arrays_and_by_loop_give_the_same_run(tmp_path):
     """The listener reads which signal pairs are red with a Python loop for a few pairs and with
-    array lookups for many (FEW_PAIRS); forced either way, metro_line's run is the same."""
+    array lookups for many (FEW_PAIRS); forced either way, metro_line_one_way's run is the same."""
     summaries = {}
     for few in (0, 10**9):
         summaries[few] = run_python_json(
-            PAIRS_CHILD, ROOT / "sumo_scenarios" / "metro_line", tmp_path / str(few), few, cwd=ROOT
+            PAIRS_CHILD,
+            ROOT / "sumo_scenarios" / "metro_line_one_way",
+            tmp_path / str(few),
+            few,
+            cwd=ROOT,
         )
     for name in TABLES:
         assert filecmp.cmp(tmp_path / "0" / name, tmp_path / str(10**9) / name, shallow=False)

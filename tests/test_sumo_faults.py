@@ -1,6 +1,6 @@
 """The SUMO path keeps the RBD under the faults that broke it (issue 8), with real libsumo.
 
-Each run is a shortened metro_line (or the straight test track); the margin is both the
+Each run is a shortened metro_line_one_way (or the straight test track); the margin is both the
 recorder's and one recomputed from a trajectory sampled every step.
 """
 
@@ -18,7 +18,7 @@ from vc_traci.sumo.plugin import VirtualCouplingListener
 from vc_traci.sumo.runner import run_scenario
 
 INVALID = -1073741824.0
-METRO = "sumo_scenarios/metro_line"
+METRO = "sumo_scenarios/metro_line_one_way"
 
 
 def _use_discrete(folder):

@@ -1,4 +1,5 @@
-"""The run command on the metro_line scenario (shortened), VC and --no-vc, with real libsumo."""
+"""The run command on the metro_line_one_way scenario (shortened), VC and --no-vc, with real
+libsumo."""
 
 import json
 import re
@@ -153,15 +154,17 @@ max_traction = 1.5
     assert c00["c00.0"] > 5000.0 and c00["c00.2"] > 5000.0  # the convoy runs together
 
 
-@pytest.mark.parametrize("name", ["metro_line", "metro_mixed"])
+@pytest.mark.parametrize("name", ["metro_line_one_way", "metro_mixed"])
 def test_nominal_service_brakes_at_most_at_service_braking(name, tmp_path):
     """No fault, no delay: no follower brakes beyond its SB and SUMO prints no emergency-
-    braking warning (before: 12 per metro_line run at S07, 80 on a mixed line)."""
+    braking warning (before: 12 per metro_line_one_way run at S07, 80 on a mixed line)."""
     src = ROOT / "sumo_scenarios" / name
     folder = tmp_path / name
     shutil.copytree(src, folder)
-    if name == "metro_mixed":  # its sumocfg names metro_line's files relative to the folder
-        shutil.copytree(ROOT / "sumo_scenarios" / "metro_line", tmp_path / "metro_line")
+    if name == "metro_mixed":  # its sumocfg names metro_line_one_way's files relative to the folder
+        shutil.copytree(
+            ROOT / "sumo_scenarios" / "metro_line_one_way", tmp_path / "metro_line_one_way"
+        )
     shorten(folder, 1300.0)
     out = tmp_path / "out"
     assert main(["run", str(folder), "--out", str(out), "--no-progress"]) == 0

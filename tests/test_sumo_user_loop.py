@@ -9,7 +9,7 @@ import pytest
 from conftest import run_python_json
 
 ROOT = Path(__file__).resolve().parents[1]
-METRO = ROOT / "sumo_scenarios" / "metro_line"
+METRO = ROOT / "sumo_scenarios" / "metro_line_one_way"
 
 CHILD = """
 import importlib, json, sys

@@ -46,7 +46,7 @@ def test_rail_physics_is_sumos_rail_model():
         383.0, 766.0, 17100.0, 4.50408, 0.29726928, 0.006128, 1.5, 100.0, 10.0, 22.22
     )
     metro = th.RailPhysics(**{**metro.__dict__, "mass_factor": 1.0})
-    # the accelerations measured in SUMO 1.28 (sumo_scenarios/metro_line/README.md)
+    # the accelerations measured in SUMO 1.28 (sumo_scenarios/metro_line_one_way/README.md)
     assert metro.accel(0.0) == pytest.approx(1.98824, abs=1e-5)
     assert metro.accel(9.92) == pytest.approx(1.978966, abs=1e-5)
     # braking limit decel + R/M: 10 -> 9.84789 m/s in one step
@@ -66,7 +66,8 @@ def test_euler_stop_curve_stops_within_the_gap():
 
 
 def test_platform_capacity_follows_the_fits_rule():
-    # metro_line: 340 m platforms, 100 m trains, 10 m minGap: 345, 235, 125 (15 does not fit)
+    # metro_line_one_way: 340 m platforms, 100 m trains, 10 m minGap: 345, 235, 125 (15 does
+    # not fit)
     assert th.platform_capacity(5.0, 345.0, 100.0, 10.0) == 3
     # a "train" platform: one train long + 10 m
     assert th.platform_capacity(235.0, 345.0, 100.0, 10.0) == 1
@@ -119,7 +120,7 @@ def test_platform_block_cycle_by_hand():
 @pytest.fixture(scope="module")
 def saturated_runs(tmp_path_factory):
     root = tmp_path_factory.mktemp("theory")
-    scenario = load_scenario("sumo_scenarios/metro_line")
+    scenario = load_scenario("sumo_scenarios/metro_line_one_way")
     out = {}
     for mode in ("fixed_block", "moving_block"):
         folder = write_saturated_scenario(

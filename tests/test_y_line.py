@@ -202,7 +202,7 @@ def test_saturated_y_line_takes_turns_between_branches(tmp_path):
 
     scenario = load_scenario(Y_LINE)
     assert common_stations(scenario) == ["T1", "T2", "T3", "T4", "C1", "C2"]
-    assert common_stations(load_scenario(ROOT / "sumo_scenarios" / "metro_line")) is None
+    assert common_stations(load_scenario(ROOT / "sumo_scenarios" / "metro_line_one_way")) is None
     folder = write_saturated_scenario(scenario, tmp_path / "sat", "virtual_coupling", 4)
     root = ET.parse(folder / "saturated.rou.xml").getroot()
     routes = [v.get("route") for v in root.iter("vehicle")]

@@ -21,7 +21,7 @@ Layout (s = distance along the loop, counter-clockwise, from the exit junction X
   ``metro_vc``, physics identical to ``metro``) are not rerouted: a convoy's trains must keep one
   route, so they run a fixed ``CONVOY_LAPS`` extra laps.
 
-The vTypes copy metro_line's ``metro`` (Rail model, 100 m trains, Table I physics).
+The vTypes copy metro_line_one_way's ``metro`` (Rail model, 100 m trains, Table I physics).
 """
 
 from __future__ import annotations

@@ -252,7 +252,7 @@ def write_routes(out: Path) -> None:
     lines = [
         HEAD,
         f"<routes {XSD.format('routes_file.xsd')}>\n",
-        "    <!-- vType metro as in metro_line (Rail model, Table I physics). -->\n",
+        "    <!-- vType metro as in metro_line_one_way (Rail model, Table I physics). -->\n",
         f"    {VTYPE}\n",
     ]
     for o in "AB":

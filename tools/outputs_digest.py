@@ -38,7 +38,10 @@ r = run_scenario(s, out, vc=vc == "vc", progress=False, round_csv=False, output_
                                    "compiled": fast, "resend_every_step": not fast})
 print(json.dumps(r.summary))
 """
-TABLES = ("trajectory.csv", "stations.csv", "headways.csv", "passes.csv", "couplings.csv")
+TABLES = (
+    "trajectory.csv", "stations.csv", "headways.csv", "passes.csv", "couplings.csv",
+    "turnbacks.csv",
+)  # fmt: skip
 MACHINE = ("wall_s", "realtime_factor", "provenance", "scenario")  # "scenario": its path
 # (fused_*: which path ran a step, not what it computed.)
 MACHINE_PERF = ("membership_wall_s", "loop_wall_s", "fused_steps", "fused_handed_back")
@@ -50,8 +53,8 @@ def scenarios(work: Path) -> dict[str, tuple[Path, str]]:
 
     shipped = ROOT / "sumo_scenarios"
     out = {
-        "metro_line": (shipped / "metro_line", "vc"),
-        "metro_line-novc": (shipped / "metro_line", "novc"),
+        "metro_line_one_way": (shipped / "metro_line_one_way", "vc"),
+        "metro_line_one_way-novc": (shipped / "metro_line_one_way", "novc"),
         "metro_mixed": (shipped / "metro_mixed", "vc"),
         "y_line": (shipped / "y_line", "vc"),
         "circuit": (shipped / "circuit", "vc"),

@@ -471,7 +471,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("safety-table", help="true RBD margin per formulation and step length")
     p.add_argument("--out", required=True, help="output folder (safety.csv, faults.csv)")
     p.add_argument(
-        "--scenario", type=_scenario_path, default="metro_line", help="SUMO scenario rows"
+        "--scenario", type=_scenario_path, default="metro_line_one_way", help="SUMO scenario rows"
     )
     p.add_argument("--no-sumo", action="store_true", help="only the standalone rows")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
@@ -482,7 +482,7 @@ def build_parser() -> argparse.ArgumentParser:
         "scenario",
         nargs="?",
         type=_scenario_path,
-        default="metro_line",
+        default="metro_line_one_way",
         help="scenario folder, or a shipped scenario's name",
     )
     p.add_argument("--repeats", type=_number(int, 1, 1000), default=3, help="pairs of runs")

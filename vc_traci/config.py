@@ -126,6 +126,7 @@ class CouplingParams:
     min_common_m: float = 1000.0
     range_m: float = 500.0
     check_every_s: float = 1.0
+    turnback: str = "train"
 
 
 @dataclass(frozen=True)
@@ -813,7 +814,10 @@ def _coupling(data, step_s: float, src: str) -> CouplingParams:
         "check_every_s", max(config_schema.default("coupling", "check_every_s"), step_s)
     )
     every = checks.number(every, "coupling.check_every_s", src, lo=step_s, hi=1e4)
-    return CouplingParams(mode, float(common), float(reach), float(every))
+    turnback = checks.string(
+        get("turnback"), "coupling.turnback", src, config_schema.TURNBACK_POLICIES
+    )
+    return CouplingParams(mode, float(common), float(reach), float(every), turnback)
 
 
 def _check_platforms(convoys, vehicles, trains, train, d0_m: float, platforms, src) -> None:
@@ -917,7 +921,7 @@ def find_scenario(path: str | Path) -> Path:
 def load_scenario(path: str | Path) -> Scenario:
     """Load and validate a scenario: its folder, its vc.toml, or its .sumocfg (the vc.toml
     beside it is read, and that sumocfg is used); a scenario shipped with vc_traci also by its
-    name (``metro_line``) from any directory (:func:`find_scenario`)."""
+    name (``metro_line_one_way``) from any directory (:func:`find_scenario`)."""
     path = find_scenario(path)
     given_sumocfg = None
     if path.is_dir():

@@ -400,6 +400,7 @@ KEYS: tuple[Key, ...] = (
 )
 
 COUPLING_MODES = ("static", "dynamic")
+TURNBACK_POLICIES = ("train",)
 KEYS = KEYS + (
     # [coupling]
     Key(
@@ -440,6 +441,17 @@ KEYS = KEYS + (
         "dynamic: how often trains look for a train to couple to (not written: `step_length_s` "
         "where that is longer)",
         ">= `step_length_s`, <= 1e4",
+    ),
+    Key(
+        "coupling",
+        "turnback",
+        _STR,
+        "",
+        "train",
+        "where a predecessor reverses (a pocket, a platform turnback): `train`: its follower "
+        "is released before the signal that protects the reversing track, each train turns "
+        "back on its own under the line's signalling, and the convoy couples again after it",
+        choices=TURNBACK_POLICIES,
     ),
 )
 

@@ -36,12 +36,23 @@ SUMO_TRAJECTORY_COLUMNS = TRAJECTORY_COLUMNS + ["edge", "lane_pos"]
 # ``output_format``, ``run --format``). A finished run has ``<table>.parquet`` or ``<table>.csv``;
 # during a run (and after a kill) the streamed tables are ``<table>.partial/`` (a folder of
 # parquet part files) or ``<table>.partial.csv``.
-TABLES = ("trajectory", "stations", "headways", "passes", "couplings")
+TABLES = ("trajectory", "stations", "headways", "passes", "couplings", "turnbacks")
 OUTPUT_FORMATS = ("parquet", "csv")
 DEFAULT_FORMAT = "parquet"
 # Id columns are text ("01" is not the number 1), flags are booleans; the rest are floats.
 TEXT_COLUMNS = frozenset(
-    {"train", "edge", "station", "convoy", "predecessor", "kind", "event", "follower", "reason"}
+    {
+        "train",
+        "edge",
+        "station",
+        "convoy",
+        "predecessor",
+        "kind",
+        "event",
+        "follower",
+        "reason",
+        "turnback",
+    }  # fmt: skip
 )
 BOOL_COLUMNS = frozenset({"delayed", "feasible"})
 PART_PREFIX = "part-"  # a partial folder's part files: part-000000.parquet, part-000001.parquet

@@ -216,7 +216,7 @@ def _not_convoys(rail: list[config.VehicleInfo]) -> list[tuple[list[str], str]]:
 
 
 def _pattern_for(names) -> str:
-    """An id_pattern like metro_line's (``c\\d+``) when every convoy name is one prefix and
+    """An id_pattern like metro_line_one_way's (``c\\d+``) when every convoy name is one prefix and
     digits, else any text before the last dot."""
     matches = [re.fullmatch(r"([A-Za-z_]*)\d+", n) for n in names]
     prefixes = {m[1] if m else None for m in matches}

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- sumo-gui view for `python -m vc_traci run sumo_scenarios/metro_line --gui`: zoomed on S01,
+<!-- sumo-gui view for `python -m vc_traci run sumo_scenarios/metro_line --gui`: zoomed on S01_E,
      vehicles in the colour vc_traci gives each convoy ("given/assigned color"), station names
      shown; vc_traci run also sets a 100 ms delay per step and makes the view follow the first
      convoy's leader, zoomed in. -->

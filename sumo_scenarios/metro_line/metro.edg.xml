@@ -1,41 +1,63 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Single track, vClass subway only. Edge ids ending in _Sxx contain the platform of station Sxx. -->
-<edges xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/edges_file.xsd">
-    <edge id="e00_S01" from="n00" to="n01" numLanes="1" speed="22.22" allow="subway" spreadType="center"/> <!-- 0..455 m, 80 km/h -->
-    <edge id="e01" from="n01" to="n02" numLanes="1" speed="22.22" allow="subway" spreadType="center"/> <!-- 455..775 m, 80 km/h -->
-    <edge id="e02" from="n02" to="n03" numLanes="1" speed="22.22" allow="subway" spreadType="center"/> <!-- 775..1095 m, 80 km/h -->
-    <edge id="e03_S02" from="n03" to="n04" numLanes="1" speed="22.22" allow="subway" spreadType="center"/> <!-- 1095..1455 m, 80 km/h -->
-    <edge id="e04" from="n04" to="n05" numLanes="1" speed="22.22" allow="subway" spreadType="center"/> <!-- 1455..1875 m, 80 km/h -->
-    <edge id="e05" from="n05" to="n06" numLanes="1" speed="22.22" allow="subway" spreadType="center"/> <!-- 1875..2295 m, 80 km/h -->
-    <edge id="e06_S03" from="n06" to="n07" numLanes="1" speed="22.22" allow="subway" spreadType="center"/> <!-- 2295..2655 m, 80 km/h -->
-    <edge id="e07" from="n07" to="n08" numLanes="1" speed="22.22" allow="subway" spreadType="center"/> <!-- 2655..2955 m, 80 km/h -->
-    <edge id="e08_S04" from="n08" to="n09" numLanes="1" speed="22.22" allow="subway" spreadType="center"/> <!-- 2955..3315 m, 80 km/h -->
-    <edge id="e09" from="n09" to="n10" numLanes="1" speed="22.22" allow="subway" spreadType="center"/> <!-- 3315..3662 m, 80 km/h -->
-    <edge id="e10" from="n10" to="n11" numLanes="1" speed="22.22" allow="subway" spreadType="center"/> <!-- 3662..4008 m, 80 km/h -->
-    <edge id="e11" from="n11" to="n12" numLanes="1" speed="22.22" allow="subway" spreadType="center"/> <!-- 4008..4355 m, 80 km/h -->
-    <edge id="e12_S05" from="n12" to="n13" numLanes="1" speed="22.22" allow="subway" spreadType="center"/> <!-- 4355..4715 m, 80 km/h -->
-    <edge id="e13" from="n13" to="n14" numLanes="1" speed="22.22" allow="subway" spreadType="center"/> <!-- 4715..5060 m, 80 km/h -->
-    <edge id="e14" from="n14" to="n15" numLanes="1" speed="22.22" allow="subway" spreadType="center"/> <!-- 5060..5405 m, 80 km/h -->
-    <edge id="e15_S06" from="n15" to="n16" numLanes="1" speed="22.22" allow="subway" spreadType="center"/> <!-- 5405..5765 m, 80 km/h -->
-    <edge id="e16" from="n16" to="n17" numLanes="1" speed="22.22" allow="subway" spreadType="center"/> <!-- 5765..6178 m, 80 km/h -->
-    <edge id="e17" from="n17" to="n18" numLanes="1" speed="16.67" allow="subway" spreadType="center"/> <!-- 6178..6592 m, 60 km/h -->
-    <edge id="e18" from="n18" to="n19" numLanes="1" speed="16.67" allow="subway" spreadType="center"/> <!-- 6592..6678 m, 60 km/h -->
-    <edge id="e19" from="n19" to="n20" numLanes="1" speed="22.22" allow="subway" spreadType="center"/> <!-- 6678..7005 m, 80 km/h -->
-    <edge id="e20_S07" from="n20" to="n21" numLanes="1" speed="22.22" allow="subway" spreadType="center"/> <!-- 7005..7365 m, 80 km/h -->
-    <edge id="e21" from="n21" to="n22" numLanes="1" speed="22.22" allow="subway" spreadType="center"/> <!-- 7365..7805 m, 80 km/h -->
-    <edge id="e22_S08" from="n22" to="n23" numLanes="1" speed="22.22" allow="subway" spreadType="center"/> <!-- 7805..8165 m, 80 km/h -->
-    <edge id="e23" from="n23" to="n24" numLanes="1" speed="22.22" allow="subway" spreadType="center"/> <!-- 8165..8635 m, 80 km/h -->
-    <edge id="e24" from="n24" to="n25" numLanes="1" speed="22.22" allow="subway" spreadType="center"/> <!-- 8635..9105 m, 80 km/h -->
-    <edge id="e25_S09" from="n25" to="n26" numLanes="1" speed="22.22" allow="subway" spreadType="center"/> <!-- 9105..9465 m, 80 km/h -->
-    <edge id="e26" from="n26" to="n27" numLanes="1" speed="22.22" allow="subway" spreadType="center"/> <!-- 9465..9805 m, 80 km/h -->
-    <edge id="e27_S10" from="n27" to="n28" numLanes="1" speed="22.22" allow="subway" spreadType="center"/> <!-- 9805..10165 m, 80 km/h -->
-    <edge id="e28" from="n28" to="n29" numLanes="1" speed="22.22" allow="subway" spreadType="center"/> <!-- 10165..10528 m, 80 km/h -->
-    <edge id="e29" from="n29" to="n30" numLanes="1" speed="22.22" allow="subway" spreadType="center"/> <!-- 10528..10892 m, 80 km/h -->
-    <edge id="e30" from="n30" to="n31" numLanes="1" speed="22.22" allow="subway" spreadType="center"/> <!-- 10892..11255 m, 80 km/h -->
-    <edge id="e31_S11" from="n31" to="n32" numLanes="1" speed="22.22" allow="subway" spreadType="center"/> <!-- 11255..11615 m, 80 km/h -->
-    <edge id="e32" from="n32" to="n33" numLanes="1" speed="22.22" allow="subway" spreadType="center"/> <!-- 11615..11985 m, 80 km/h -->
-    <edge id="e33" from="n33" to="n34" numLanes="1" speed="22.22" allow="subway" spreadType="center"/> <!-- 11985..12300 m, 80 km/h -->
-    <edge id="e34" from="n34" to="n35" numLanes="1" speed="11.11" allow="subway" spreadType="center"/> <!-- 12300..12355 m, 40 km/h -->
-    <edge id="e35_S12" from="n35" to="n36" numLanes="1" speed="11.11" allow="subway" spreadType="center"/> <!-- 12355..12715 m, 40 km/h -->
-    <edge id="e36" from="n36" to="n37" numLanes="1" speed="11.11" allow="subway" spreadType="center"/> <!-- 12715..12915 m, 40 km/h -->
+<edges>
+    <edge id="pE" from="JE" to="PE" numLanes="1" speed="11.11" allow="subway" spreadType="center"/>
+    <edge id="-pE" from="PE" to="JE" numLanes="1" speed="11.11" allow="subway" spreadType="center"/>
+    <edge id="pW" from="JW" to="PW" numLanes="1" speed="11.11" allow="subway" spreadType="center"/>
+    <edge id="-pW" from="PW" to="JW" numLanes="1" speed="11.11" allow="subway" spreadType="center"/>
+    <edge id="e00" from="JW" to="eh" numLanes="1" speed="11.11" allow="subway" spreadType="center"/>
+    <edge id="e01" from="eh" to="e0s" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="e02" from="e0s" to="e0b" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="e03" from="e0b" to="e1s" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="e04" from="e1s" to="e1b" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="e05" from="e1b" to="e2s" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="e06" from="e2s" to="e2b" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="e07" from="e2b" to="e3s" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="e08" from="e3s" to="e3b" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="e09" from="e3b" to="e4s" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="e10" from="e4s" to="e4b" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="e11" from="e4b" to="e5s" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="e12" from="e5s" to="ez0a" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="e13" from="ez0a" to="e5b" numLanes="1" speed="16.67" allow="subway" spreadType="center"/>
+    <edge id="e14" from="e5b" to="ez0b" numLanes="1" speed="16.67" allow="subway" spreadType="center"/>
+    <edge id="e15" from="ez0b" to="e6s" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="e16" from="e6s" to="e6b" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="e17" from="e6b" to="e7s" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="e18" from="e7s" to="e7b" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="e19" from="e7b" to="e8s" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="e20" from="e8s" to="e8b" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="e21" from="e8b" to="e9s" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="e22" from="e9s" to="e9b" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="e23" from="e9b" to="e10s" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="e24" from="e10s" to="e10b" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="e25" from="e10b" to="e11s" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="e26" from="e11s" to="e11b" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="e27" from="e11b" to="JE" numLanes="1" speed="11.11" allow="subway" spreadType="center"/>
+    <edge id="w00" from="JE" to="wh" numLanes="1" speed="11.11" allow="subway" spreadType="center"/>
+    <edge id="w01" from="wh" to="w11s" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="w02" from="w11s" to="w11b" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="w03" from="w11b" to="w10s" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="w04" from="w10s" to="w10b" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="w05" from="w10b" to="w9s" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="w06" from="w9s" to="w9b" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="w07" from="w9b" to="w8s" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="w08" from="w8s" to="w8b" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="w09" from="w8b" to="w7s" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="w10" from="w7s" to="w7b" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="w11" from="w7b" to="w6s" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="w12" from="w6s" to="wz0b" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="w13" from="wz0b" to="w6b" numLanes="1" speed="16.67" allow="subway" spreadType="center"/>
+    <edge id="w14" from="w6b" to="wz0a" numLanes="1" speed="16.67" allow="subway" spreadType="center"/>
+    <edge id="w15" from="wz0a" to="w5s" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="w16" from="w5s" to="w5b" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="w17" from="w5b" to="w4s" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="w18" from="w4s" to="w4b" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="w19" from="w4b" to="w3s" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="w20" from="w3s" to="w3b" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="w21" from="w3b" to="w2s" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="w22" from="w2s" to="w2b" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="w23" from="w2b" to="w1s" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="w24" from="w1s" to="w1b" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="w25" from="w1b" to="w0s" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="w26" from="w0s" to="w0b" numLanes="1" speed="22.22" allow="subway" spreadType="center"/>
+    <edge id="w27" from="w0b" to="JW" numLanes="1" speed="11.11" allow="subway" spreadType="center"/>
 </edges>

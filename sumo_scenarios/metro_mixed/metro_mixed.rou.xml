@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <routes xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/routes_file.xsd">
-    <!-- metro_mixed: metro_line's timetable with 4-car (80 m, 255 t) and 6-car (120 m, 575 t)
+    <!-- metro_mixed: metro_line_one_way's timetable with 4-car (80 m, 255 t) and 6-car (120 m, 575 t)
          trains in every convoy: 4-car leader, 6-car behind it, 4-car behind that.
          Rail model, custom train; Table I per-mass physics: maxTraction = 2 N/kg * M,
          resCoef_* = Davis C0/C1/C2 * M / 1000 (kN), massFactor 1. decel = the train's service

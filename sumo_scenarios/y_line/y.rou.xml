@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <routes xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/routes_file.xsd">
-    <!-- vType metro as in metro_line (Rail model, Table I physics). -->
+    <!-- vType metro as in metro_line_one_way (Rail model, Table I physics). -->
     <vType id="metro" vClass="subway" length="100" minGap="10" maxSpeed="22.22" accel="2.0" decel="1.5" emergencyDecel="1.8" sigma="0" carFollowModel="Rail" trainType="custom" mass="383000" massFactor="1" maxTraction="766.0" maxPower="17100" resCoef_constant="4.50408" resCoef_linear="0.29726928" resCoef_quadratic="0.006128"/>
     <route id="A_C" edges="a00_A1 a01 a02 a03_A2 a04 a05 a06_A3 a07 a08 t00 t01_T1 t02 t03 t04_T2 t05 t06 t07_T3 t08 t09 t10_T4 t11 c00 c01 c02_C1 c03 c04 c05_C2 c06"/>
     <route id="A_D" edges="a00_A1 a01 a02 a03_A2 a04 a05 a06_A3 a07 a08 t00 t01_T1 t02 t03 t04_T2 t05 t06 t07_T3 t08 t09 t10_T4 t11 d00 d01 d02_D1 d03 d04 d05_D2 d06"/>

@@ -210,6 +210,8 @@ class T2TChannel:
         self._current_due = np.zeros(0, dtype=bool)  # ... delivered at once
         self._all_due = False
         self._held = _no_packets(0)  # the freshest packet each follower holds
+        self._handshake = np.zeros(0, dtype=bool)  # links whose first packet is still to come
+        self._any_handshake = False
         self._fresh_due = self._not_stale = np.zeros(0, dtype=bool)
         self.resize(np.arange(0), n_links)
 
@@ -246,6 +248,12 @@ class T2TChannel:
         self._current_due = np.concatenate([self._current_due[keep], np.zeros(n_new, bool)])
         self._all_due = False  # the new links have no packet of this step
         self.n_links = len(keep) + n_new
+        # A new link opens with a handshake (the coupling exchanges the two trains' states):
+        # its first packet arrives at once, whatever the delay model does to the later ones.
+        # Without it, a train coupled while packets run late would hold nothing, and brake
+        # as for a lost link, until the first late packet arrived.
+        self._handshake = np.concatenate([self._handshake[keep], np.ones(n_new, dtype=bool)])
+        self._any_handshake = bool(n_new) or bool(self._handshake.any())
 
     def send(self, t_s: float, position_m, speed_mps, accel_mps2) -> None:
         """Every predecessor sends its state at time ``t_s`` on its link."""
@@ -259,6 +267,11 @@ class T2TChannel:
             deliver = self.delays.delivery_time(t_s, self.n_links)
         else:
             deliver = None
+        if self._any_handshake:
+            if deliver is not None:
+                deliver = np.where(self._handshake, float(t_s), deliver)
+            self._handshake[:] = False
+            self._any_handshake = False
         if ok.all() and deliver is None:
             self._current_due = np.ones(self.n_links, dtype=bool)
             self._all_due = True
@@ -319,6 +332,9 @@ class T2TChannel:
         ``send`` + ``receive`` leave on that path (all due, the held packets are this step's)
         and what each follower holds (``held``: a copy of them made already)."""
         self._all_due = True
+        if self._any_handshake:  # every link's packet of this step arrived: handshakes done
+            self._handshake[:] = False
+            self._any_handshake = False
         self.fresh_buffers()  # (the due and stale flags sized to the links)
         self._current_due = self._fresh_due
         if held is None:

@@ -1,4 +1,5 @@
-"""Benchmark: wall time per simulated second against network size, on scaled metro_line copies.
+"""Benchmark: wall time per simulated second against network size, on scaled metro_line_one_way
+copies.
 
 For every size (trains on the network at once) :func:`run_scale_bench` generates a scenario
 once (:func:`vc_traci.studies.scaled.build_scaled_scenario`, steady state from t = 0) and times

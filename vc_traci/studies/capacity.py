@@ -69,6 +69,28 @@ def _route_elements(scenario: Scenario):
     return files, vehicles, shared
 
 
+def _refuse_turnbacks(scenario: Scenario, files: dict, vids: list[str]) -> None:
+    """The saturated demand copies a convoy's route onto a line run one way; a route that
+    reverses (a turnback: an edge followed by its bidi twin) is refused, with the reason."""
+    bidi = {}
+    for _, el in ET.iterparse(files["net-file"][0]):
+        if el.tag == "edge" and el.get("bidi"):
+            bidi[el.get("id")] = el.get("bidi")
+        el.clear()
+    for vid in vids:
+        route = scenario.vehicles[vid].route if vid in scenario.vehicles else ()
+        turns = [a for a, b in zip(route[:-1], route[1:], strict=True) if bidi.get(a) == b]
+        if turns:
+            raise ConfigError(
+                f"vehicle[{vid!r}]",
+                f"its route turns back (on {', '.join(dict.fromkeys(turns))}): the capacity "
+                "method saturates a line run one way and has no theory of turnbacks yet; "
+                "`run` measures every platform and turnback of this line (its one-way "
+                "study: sumo_scenarios/metro_line_one_way)",
+                scenario.vehicles[vid].source,
+            )
+
+
 def write_saturated_scenario(
     scenario: Scenario,
     out_dir: Path,
@@ -100,6 +122,7 @@ def write_saturated_scenario(
     files, vehicles, shared = _route_elements(scenario)
     routes_root = _routes_root(files)
     templates = origin_templates(scenario, vehicles, routes_root)
+    _refuse_turnbacks(scenario, files, [v.get("id") for t in templates for v in t])
     for v in (v for t in templates for v in t):
         for stop in v.findall("stop"):
             if stop.get("duration") is None and (stop.get("until") or stop.get("ends")):

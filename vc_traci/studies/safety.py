@@ -1,7 +1,7 @@
 """The ``safety-table`` command: the true RBD margin of each formulation at several steps.
 
-Rows: the paper's two cases (standalone) and a SUMO scenario (metro_line), at dt = 0.02, 0.1 and
-0.2 s, for the paper's formulation (alpha = b^2), the paper's with alpha = b|b|, and the
+Rows: the paper's two cases (standalone) and a SUMO scenario (metro_line_one_way), at dt = 0.02,
+0.1 and 0.2 s, for the paper's formulation (alpha = b^2), the paper's with alpha = b|b|, and the
 discrete-time formulation (:mod:`vc_traci.control.discrete_barriers`). Margin = true gap - safe
 gap (5) over every follower and step; collisions = a true gap below 0 (standalone) or SUMO's own
 collision output. Fault scenarios (several delays, random delays, loss, a delay longer than
@@ -299,7 +299,7 @@ def _progress_iter(items, progress: bool, desc: str):
 
 def safety_table(
     out_dir: str | Path,
-    scenario: str | Path | None = "sumo_scenarios/metro_line",
+    scenario: str | Path | None = "sumo_scenarios/metro_line_one_way",
     dts=DTS,
     formulations=tuple(FORMULATIONS),
     progress: bool = True,

@@ -1,6 +1,6 @@
-"""Scaled copies of ``metro_line`` for the scale benchmark: about N trains on one network.
+"""Scaled copies of ``metro_line_one_way`` for the scale benchmark: about N trains on one network.
 
-:func:`write_scaled_scenario` reads the metro_line sources (``metro.nod.xml``,
+:func:`write_scaled_scenario` reads the metro_line_one_way sources (``metro.nod.xml``,
 ``metro.edg.xml``, ``metro.add.xml``, ``metro.rou.xml``, ``metro.sumocfg``, ``vc.toml``) and
 writes a scenario folder with ``ceil(trains / TRAINS_PER_COPY)`` parallel copies of the line in
 one network:
@@ -45,7 +45,9 @@ try:
 except ModuleNotFoundError:  # Python 3.10
     import tomli as tomllib
 
-TRAINS_PER_COPY = 12  # metro_line at its 300 s headway: 12.2 trains on the network (measured)
+TRAINS_PER_COPY = (
+    12  # metro_line_one_way at its 300 s headway: 12.2 trains on the network (measured)
+)
 COPY_SPACING_M = 200.0  # y offset between copies [m]
 NAME = "scaled"  # file stem of the written scenario files
 ID_PATTERN = r"^(?P<convoy>L\d+_c\d+)\.(?P<position>\d+)$"
@@ -70,7 +72,7 @@ def write_scaled_scenario(
     out_dir: str | Path,
     trains: int,
     end_s: float = 3600.0,
-    template: str | Path = "metro_line",
+    template: str | Path = "metro_line_one_way",
 ) -> Path:
     """Write a scenario folder holding about ``trains`` trains on the network from t = 0 until
     ``end_s`` [s]; returns the folder (``python -m vc_traci run <folder>`` runs it)."""
@@ -81,7 +83,7 @@ def build_scaled_scenario(
     out_dir: str | Path,
     trains: int,
     end_s: float = 3600.0,
-    template: str | Path = "metro_line",
+    template: str | Path = "metro_line_one_way",
 ) -> ScaledInfo:
     """:func:`write_scaled_scenario`, returning what it built."""
     if isinstance(trains, bool) or not isinstance(trains, int) or trains < 1:

@@ -2,7 +2,7 @@
 
 Spec (TOML)::
 
-    scenario = "sumo_scenarios/metro_line"   # relative to the spec file
+    scenario = "sumo_scenarios/metro_line_one_way"   # relative to the spec file
     duration_s = 1800.0
     mode = "virtual_coupling"                 # default of runs whose grid has no mode
     n_convoys = 30                            # saturation: convoys queued at the origin

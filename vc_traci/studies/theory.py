@@ -82,7 +82,7 @@ leave with it: the within-convoy pass interval is (L + d0 + the RBD growth while
 accelerating) / speed, integrated) and :class:`~vc_traci.control.stopping.StationStops` at the
 platform's stop point under ``sequential``. trains/h = n 3600 / cycle.
 
-Measured against SUMO (saturated ``metro_line``, 2400-3600 s, ``capacity.run_mode``): the
+Measured against SUMO (saturated ``metro_line_one_way``, 2400-3600 s, ``capacity.run_mode``): the
 bottleneck station's cycle agrees to 0.0-0.4 % in every mode (fixed block S12 90.6 s, moving
 block S01 40.5 s, VC convoy 2/3/4 x fixed/moving block, VC sequential 2/3/4 x fixed/moving
 block), and the within-convoy pass interval to 0.01 s at the stations away from the origin.

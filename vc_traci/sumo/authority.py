@@ -386,14 +386,16 @@ class Authority:
         return head
 
     def _rivals(self, contested: np.ndarray) -> np.ndarray:
-        """For red merge signals a follower would pass behind its predecessor: True where a
-        train outside the convoy competes for the junction (SUMO's rival vehicles)."""
+        """For red contested signals (merges, crossings, tracks used both ways) a follower
+        would pass behind its predecessor: True where a train outside the convoy competes
+        for the block (SUMO's rival and priority vehicles) or holds it (its blocking ones)."""
         out = np.zeros_like(contested)
         tl = self.vc.api.trafficlight
         for j, k in zip(*np.nonzero(contested), strict=True):
             t, link = self._sig_pairs[self.sig_pair[j, k]]
             convoy = self.vc.coupling.convoy_of(self.vc.fleet.followers[j])
             rivals = set(tl.getRivalVehicles(t, link)) | set(tl.getPriorityVehicles(t, link))
+            rivals |= set(tl.getBlockingVehicles(t, link))
             out[j, k] = bool(rivals - convoy)
         return out
 

@@ -25,6 +25,9 @@ _log = logging.getLogger(__name__)
 COUPLING_COLUMNS = ["time", "event", "follower", "predecessor", "edge", "position", "reason"]
 COUPLING_MARGIN_M = 1.0  # a train couples only when its gap exceeds the RBD (5) by this
 ENTRY_TOLERANCE_M = 1e-6  # rounding of departPos sums (fronts d0 apart)
+TURNBACK_RELEASE = "predecessor turns back ahead"  # couplings table reasons
+TURNBACK_REFORM = "convoy formed again after the turnback"
+REFORM_RANGE_M = 1e5  # how far ahead a parted static convoy's follower looks for its train
 
 
 class Coupling:
@@ -36,12 +39,15 @@ class Coupling:
         self.coupling_events: list[tuple] = []
         self.to_release: set[str] = set()  # followers whose predecessor left elsewhere
         self.dynamic = vc.control and vc.scenario.coupling.mode == "dynamic"
+        # Static convoys parted at a turnback: follower -> its predecessor, until they couple
+        # again behind it (``couple_trains``) or it leaves.
+        self.reform: dict[str, str] = {}
         self._next_coupling_check = 0.0
 
     def look_for_couplings(self) -> None:
         """Dynamic coupling, every ``check_every_s``."""
         vc = self.vc
-        if self.dynamic and vc.time_s + 1e-9 >= self._next_coupling_check:
+        if (self.dynamic or self.reform) and vc.time_s + 1e-9 >= self._next_coupling_check:
             self._next_coupling_check = vc.time_s + vc.scenario.coupling.check_every_s
             self.couple_trains()
 
@@ -72,14 +78,24 @@ class Coupling:
         # would each count the other outside their convoy only if SUMO reports it as a rival
         # at the merge, which it does not for trains it does not drive.)
         taken = set(self.vc.fleet.predecessor_of.values())
-        for x in list(self.vc.fleet.ids):
+        # A static convoy parted at a turnback forms again with the trains it had: each
+        # follower behind its own predecessor, at whatever gap (its T2T link is configured,
+        # not found by range), once that is the train directly ahead of it.
+        for x in [x for x, p in self.reform.items() if p not in self.vc.fleet.row_of]:
+            del self.reform[x]  # its predecessor left: it runs on under SUMO
+        candidates = list(self.vc.fleet.ids) if self.dynamic else list(self.reform)
+        for x in candidates:
             if x in self.vc.fleet.handed_over or x in self.vc.fleet.predecessor_of:
                 continue
-            i = self.vc.fleet.row_of[x]
-            if not np.isfinite(self.vc.readings.position[i]) or api.vehicle.isStopped(x):
+            i = self.vc.fleet.row_of.get(x)
+            if i is None or not np.isfinite(self.vc.readings.position[i]):
                 continue
-            lead = api.vehicle.getLeader(x, cp.range_m)
+            if api.vehicle.isStopped(x):
+                continue
+            lead = api.vehicle.getLeader(x, cp.range_m if self.dynamic else REFORM_RANGE_M)
             if not lead or lead[0] not in self.vc.fleet.row_of or lead[0] in taken:
+                continue
+            if not self.dynamic and lead[0] != self.reform[x]:
                 continue
             if x in self.convoy_of(lead[0]):
                 continue
@@ -109,22 +125,20 @@ class Coupling:
             reach = release_distance_m(
                 float(self.vc.readings.speed[i]), fx.service_brake, self.vc.dt_s
             )
-            need = max(cp.min_common_m, reach + 100.0)
+            # (A static convoy formed again was configured as one: min_common_m is the
+            # dynamic mode's guess that a meeting is worth a coupling.)
+            need = reach + 100.0 if x in self.reform else max(cp.min_common_m, reach + 100.0)
             if common < need or not same_stops:
                 continue
             self.vc.fleet.predecessor_of[x] = y
             taken.add(y)
-            self.vc.plans.own_dwell.add(x)
+            reformed = self.reform.pop(x, None) is not None
+            if not reformed:  # a static convoy formed again dwells as one, as timetabled
+                self.vc.plans.own_dwell.add(x)
             self.hand_over(x, float(self.vc.readings.position[i]))
             edge = self.vc.readings.road(i)
-            self.log(
-                "coupling",
-                x,
-                y,
-                edge,
-                float(self.vc.readings.position[i]),
-                "paths coincide",
-            )
+            reason = TURNBACK_REFORM if reformed else "paths coincide"
+            self.log("coupling", x, y, edge, float(self.vc.readings.position[i]), reason)
             coupled = True
         if coupled:
             self.vc.fleet.rebuild()
@@ -150,7 +164,19 @@ class Coupling:
             f_v, self.vc.fleet.follower_params.service_brake, self.vc.dt_s
         )
         for j in np.flatnonzero(reach >= self.vc.paths.release_at).tolist():
-            self.release(self.vc.fleet.followers[j], "paths diverge ahead")
+            self._part(j, "paths diverge ahead")
+
+    def _part(self, j: int, reason: str) -> None:
+        """Release follower j where its path parts from its predecessor's; where that is the
+        predecessor's reversal, a static convoy forms again after the turnback."""
+        f = self.vc.fleet.followers[j]
+        if not self.vc.paths.turning[j]:
+            self.release(f, reason)
+            return
+        p = self.vc.fleet.predecessor_of[f]
+        self.release(f, TURNBACK_RELEASE)
+        if not self.dynamic:
+            self.reform[f] = p
 
     def release_lagging(self) -> None:
         """Release (one per call) a follower whose predecessor is already wholly past the
@@ -166,7 +192,7 @@ class Coupling:
         for j in np.flatnonzero(rear > self.vc.paths.diverge_at).tolist():
             nxt = self.next_signal(j)
             if nxt is None or not self.cannot_stop_before(j, nxt):
-                self.release(self.vc.fleet.followers[j], "predecessor past the divergence")
+                self._part(j, "predecessor past the divergence")
                 return
 
     def next_signal(self, j: int) -> float | None:

@@ -52,6 +52,7 @@ class Paths:
             n, np.inf
         )  # follower coordinate of the signal before a divergence
         self.diverge_at = self.release_at.copy()  # follower coordinate where the paths part
+        self.turning = np.zeros(n, dtype=bool)  # ... there the predecessor reverses
         self.any_cross = self.any_release = self.any_diverge = False
 
     def note_routes(self, flags: int, route_ids: list[str], index: np.ndarray) -> None:
@@ -129,8 +130,9 @@ class Paths:
                     # Too late to part safely (a route changed near the junction): the convoy
                     # holds one route through it, so the follower takes its predecessor's.
                     late.append((f, list(fe[kf:k]) + list(pe[qp:])))
+        self.turning = self._before_reversals(off, release_at, diverge_at)
         self.p_offset, self.release_at, self.diverge_at = off, release_at, diverge_at
-        self.any_release = bool(np.isfinite(release_at).any())
+        self.any_release = bool((release_at < np.inf).any())  # -inf: release now
         self.any_diverge = bool(np.isfinite(diverge_at).any())
         self.offset_any = bool(np.any(off != 0.0))
         self.cross = ~self.vc.fleet.same_route & np.isfinite(off) & (self.vc.fleet.p_rows >= 0)
@@ -159,6 +161,44 @@ class Paths:
         for f in off_path:
             self.vc.coupling.release(f, "predecessor off its path")
 
+    def _before_reversals(self, off, release_at, diverge_at) -> np.ndarray:
+        """A predecessor that reverses ahead (turns back in a pocket or at a platform) comes
+        back along its own path: its follower is released before the signal that protects
+        the reversing edge, as at a divergence, and never follows it onto that edge. The
+        reversing edge's start in the follower's frame is the place the paths part.
+        (``coupling.turnback = "train"``: each train turns back on its own under the line's
+        signalling, and the convoy forms again after it.) Returns which followers part from
+        their predecessor there."""
+        fleet = self.vc.fleet
+        turning = np.zeros(len(fleet.followers), dtype=bool)
+        position = self.vc.readings.position
+        for j in np.flatnonzero(fleet.p_rows >= 0).tolist():
+            pi = fleet.route_info.get(fleet.predecessor_of[fleet.followers[j]])
+            if not pi or not pi["reversal_index"] or not np.isfinite(off[j]):
+                continue
+            # The first of the predecessor's reversals the follower has not made (its
+            # coordinate runs past the reversing edge's end when it reverses), in the
+            # follower's frame: ahead of the predecessor, or already behind it.
+            f_pos, starts = float(position[fleet.f_rows[j]]), pi["index_start"]
+            ahead = [
+                (s + off[j], starts[k + 1] + off[j])
+                for k, s in zip(pi["reversal_index"], pi["reversals"], strict=True)
+                if starts[k + 1] + off[j] > f_pos
+            ]
+            if not ahead or ahead[0][0] >= diverge_at[j]:
+                continue
+            at, end = ahead[0]
+            fi = fleet.route_info[fleet.followers[j]]
+            before = [x for x, _, _ in fi["signals"] if x <= at + 1e-6]
+            diverge_at[j] = at
+            release_at[j] = before[-1] if before else at
+            if position[fleet.p_rows[j]] + off[j] > end:
+                # The predecessor has reversed there already (the follower was not released
+                # in time, or coupled late): it is coming back, not ahead. Release now.
+                release_at[j] = -np.inf
+            turning[j] = True
+        return turning
+
     def shared_path(self, f: str, p: str, road: str):
         """Where ``p`` (on edge ``road``) is on ``f``'s route, and how far their routes run
         together: ``(kf, k, qp, m, q)``: f's route index, the index of ``road`` on f's route
@@ -176,18 +216,24 @@ class Paths:
         return kf, k, qp, m, q
 
     def common_path(self, x: str, y: str) -> tuple[float, bool, float]:
-        """How far [m] ahead of ``y`` the routes of ``x`` and ``y`` coincide (inf when one of
-        them ends on the common stretch), whether both stop at the same stations there, and
-        y's front in x's route frame [m] (-inf, -inf, False when y is not ahead on x's path)."""
+        """How far [m] ahead of ``y`` the routes of ``x`` and ``y`` coincide, up to where y
+        reverses (inf when one of them ends on the common stretch), whether both stop at the
+        same stations there, and y's front in x's route frame [m] (-inf, -inf, False when y
+        is not ahead on x's path)."""
         api = self.vc.api
         road = self.vc.readings.road(self.vc.fleet.row_of[y])
         if road.startswith(":"):
             return -np.inf, False, -np.inf
         xi, yi = self.vc.fleet.route_info[x], self.vc.fleet.route_info[y]
-        _, k, qy, m, q = self.shared_path(x, y, road)
-        if k is None:
+        kx, k, qy, m, q = self.shared_path(x, y, road)
+        # y beyond a reversal x has yet to make is coming back towards x, not ahead of it.
+        if k is None or any(kx <= r < k for r in xi["reversal_index"]):
             return -np.inf, False, -np.inf
         end = xi["index_start"][m] if m < len(xi["edges"]) and q < len(yi["edges"]) else np.inf
+        # y reverses ahead: the common path ends where y's reversing edge starts.
+        turn = next((r for r in yi["reversal_index"] if qy <= r < q), None)
+        if turn is not None:
+            end = min(end, xi["index_start"][k + turn - qy])
         y_pos = xi["index_start"][k] + self.vc.readings.lane_pos(self.vc.fleet.row_of[y])
         x_pos = float(self.vc.readings.position[self.vc.fleet.row_of[x]])
         stretch = (x_pos, end)

@@ -104,7 +104,7 @@ class Readings:
         # Under SUMO's Euler update the odometer advances by exactly speed * dt (within 3e-12 m
         # on every shipped scenario): more than MOVE_TOL_M off, the vehicle was put elsewhere
         # (``moveTo``, ``moveToXY``, a teleport): bit 2.
-        last = last if step_ago and len(last) == len(distance) and self.vc.control else _NONE
+        last = last if step_ago and len(last) == len(distance) else _NONE
         if len(speed) == len(self.vc.fleet.route_index) and rk.AVAILABLE:
             flags = rk.read_checks(
                 speed,

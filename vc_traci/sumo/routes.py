@@ -15,17 +15,29 @@ class RouteGeometry:
     def __init__(self, api):
         self.api = api
         self._cache: dict[tuple[str, ...], dict] = {}
+        self._bidi_of: dict[str, str] = {}
         # Rail signals: (incoming lane, outgoing lane) -> (signal id, link index), and the
-        # signals whose outgoing lane is entered from more than one lane (merges).
+        # contested ones: links whose block another route may enter other than through them
+        # (their outgoing lane is entered from more than one lane: a merge; their junction
+        # lane crosses another train's: a diamond, a scissors; their outgoing track is used
+        # both ways: a bidi pocket or platform). Behind its leader a follower passes those
+        # only when no train outside its convoy wants or holds the block (docs/coupling.md).
         self.signal_of: dict[tuple[str, str], tuple[str, int]] = {}
         into: dict[str, set[str]] = {}
+        via_of: dict[tuple[str, str], str] = {}
         for tls in api.trafficlight.getIDList():
             for index, links in enumerate(api.trafficlight.getControlledLinks(tls)):
                 for link in links:
                     self.signal_of.setdefault((link[0], link[1]), (tls, index))
                     into.setdefault(link[1], set()).add(link[0])
+                    via_of.setdefault((link[0], link[1]), link[2])
+        self._came_from = self._junction_entries()
         self.merge_signals = {
-            sig for (i, o), sig in self.signal_of.items() if len(into.get(o, ())) > 1
+            sig
+            for (i, o), sig in self.signal_of.items()
+            if len(into.get(o, ())) > 1
+            or self._foes_from_elsewhere(via_of.get((i, o), ""))
+            or api.lane.getBidiLane(o) != ""
         }
         self.conflict_vias = self._unsignalled_conflicts()
         # Stopping places by edge: (stop id, start pos, end pos) on its lane.
@@ -40,30 +52,41 @@ class RouteGeometry:
         """The junction lanes that no rail signal controls and that a train from another lane
         may occupy at the same time (a merge or a crossing at a ``priority`` node; not a
         split, whose branches SUMO lists as foes of each other from one lane)."""
-        lanes = self.api.lane
-        came_from: dict[str, str] = {}  # first junction lane of a link -> its incoming lane
         controlled = set(self.signal_of)
-        candidates = []
+        candidates = [
+            via for via, (lane, out) in self._came_from.items() if (lane, out) not in controlled
+        ]
+        # The junction lanes a foe occupies while it crosses (its rear included: occupancy).
+        self.foe_lanes: dict[str, tuple[str, ...]] = {}
+        for via in candidates:
+            foes = self._foes_from_elsewhere(via)
+            if foes:
+                self.foe_lanes[via] = foes
+        return set(self.foe_lanes)
+
+    def _junction_entries(self) -> dict[str, tuple[str, str]]:
+        """First junction lane of every link -> (its incoming lane, its outgoing lane)."""
+        lanes = self.api.lane
+        came_from = {}
         for lane in lanes.getIDList():
             if lane.startswith(":"):
                 continue
             for link in lanes.getLinks(lane):
-                via = link[4]
-                if via.startswith(":"):
-                    came_from[via] = lane
-                    if (lane, link[0]) not in controlled:
-                        candidates.append(via)
-        # The junction lanes a foe occupies while it crosses (its rear included: occupancy).
-        self.foe_lanes: dict[str, tuple[str, ...]] = {}
-        for via in candidates:
-            foes = tuple(
-                foe
-                for foe in lanes.getInternalFoes(via)
-                if came_from.get(foe, came_from[via]) != came_from[via]
-            )
-            if foes:
-                self.foe_lanes[via] = foes
-        return set(self.foe_lanes)
+                if link[4].startswith(":"):
+                    came_from[link[4]] = (lane, link[0])
+        return came_from
+
+    def _foes_from_elsewhere(self, via: str) -> tuple[str, ...]:
+        """The junction lanes crossing ``via`` that trains from another incoming lane take
+        (a split's branches, foes of each other from one lane, are none)."""
+        if not via.startswith(":") or via not in self._came_from:
+            return ()
+        own = self._came_from[via][0]
+        return tuple(
+            foe
+            for foe in self.api.lane.getInternalFoes(via)
+            if self._came_from.get(foe, (own,))[0] != own
+        )
 
     def _via_chain(self, lane: str, next_edge: str) -> list[str]:
         """The internal junction lanes from ``lane`` into ``next_edge``, in driving order."""
@@ -141,7 +164,15 @@ class RouteGeometry:
         'junctions': [stop line s before an unsignalled conflict],
         'junction_vias': [the junction lane each of those leads into], 'edges': edges,
         'repeats': whether the route passes an edge twice (a loop: two trains on it may be
-        laps apart in its coordinates while one is right behind the other on the track)}."""
+        laps apart in its coordinates while one is right behind the other on the track),
+        'reversal_index': indices of the edges on which the route reverses (the next edge is
+        their bidi twin: a pocket or a platform the train turns back in),
+        'reversals': the start coordinate of each of those edges}.
+
+        Along a route that reverses, coordinates run on through the reversal as SUMO's
+        odometer does: the reverse edge starts where its twin ends, so the front of a train
+        that reverses at lane position p on an edge of length L (its front and rear swap)
+        moves at once from s + p to s + 2 L - p + its length (s: the twin's start)."""
         if edges in self._cache:
             return self._cache[edges]
         s = 0.0
@@ -155,6 +186,7 @@ class RouteGeometry:
         signals: list[tuple[float, str, int]] = []  # (stop line [m], signal id, link index)
         junctions: list[float] = []  # stop lines before unsignalled conflicts [m]
         junction_vias: list[str] = []  # ... and the junction lane each leads into
+        reversal_index = [i for i in range(len(edges) - 1) if self._bidi(edges[i]) == edges[i + 1]]
         for i, edge in enumerate(edges):
             index_starts.append(s)
             lane = f"{edge}_0"
@@ -191,9 +223,17 @@ class RouteGeometry:
             "junction_vias": junction_vias,
             "edges": edges,
             "repeats": len(set(edges)) < len(edges),
+            "reversal_index": reversal_index,
+            "reversals": [index_starts[i] for i in reversal_index],
         }
         self._cache[edges] = info
         return info
+
+    def _bidi(self, edge: str) -> str:
+        """The edge's bidi twin (the same track the other way), or ""."""
+        if edge not in self._bidi_of:
+            self._bidi_of[edge] = self.api.edge.getBidiEdge(edge)
+        return self._bidi_of[edge]
 
 
 def shifted(info: dict, delta_m: float) -> dict:
@@ -211,6 +251,8 @@ def shifted(info: dict, delta_m: float) -> dict:
         "junction_vias": info["junction_vias"],
         "edges": info["edges"],
         "repeats": info["repeats"],
+        "reversal_index": info["reversal_index"],
+        "reversals": [x + delta_m for x in info["reversals"]],
     }
 
 

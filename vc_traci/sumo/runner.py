@@ -25,6 +25,8 @@ from ..config import Scenario
 from ..errors import ConfigError
 from ..outputs import OUTPUT_FORMATS, rounded, table_file
 from . import connection
+from .coupling import TURNBACK_RELEASE
+from .moves import TURNBACK_COLUMNS
 from .plugin import COUPLING_COLUMNS, TELEPORT_OPTIONS, VirtualCouplingListener
 from .recorder import RunRecorder
 from .streams import PartialOutputs, remove_tables, write_table
@@ -94,7 +96,9 @@ def sumo_args(scenario: Scenario, sumo_dir: Path, extra: list[str] | None = None
 
 
 def count_warnings(path: Path) -> tuple[int, int]:
-    """(warnings, of which "performs emergency braking") in SUMO's log."""
+    """(warnings, of which SUMO braked a train beyond its decel: "performs emergency braking",
+    or stopped it at once: "performs emergency stop", e.g. a train commanded on where it must
+    reverse) in SUMO's log."""
     if not path.is_file():
         return 0, 0
     warnings = emergency = 0
@@ -102,7 +106,9 @@ def count_warnings(path: Path) -> tuple[int, int]:
         for line in fh:
             if line.startswith("Warning:"):
                 warnings += 1
-                emergency += "performs emergency braking" in line
+                emergency += "performs emergency braking" in line or (
+                    "performs emergency stop" in line
+                )
     return warnings, emergency
 
 
@@ -443,6 +449,16 @@ def _finish(
         dict.fromkeys(passes["station"]), key=lambda sid: positions.get(sid, float("inf"))
     )
     stations = metrics.station_summary(passes, convoy_of, order, warmup_s=warmup_s)
+    # Turnbacks: each reversal a pass of the edge it was made on, rated as a station is.
+    reversals = pd.DataFrame(listener.moves.reversal_events, columns=TURNBACK_COLUMNS)
+    turnbacks = metrics.station_summary(
+        reversals.rename(columns={"turnback": "station"}),
+        convoy_of,
+        list(dict.fromkeys(reversals["turnback"])),
+        warmup_s=warmup_s,
+    )
+    for tb in turnbacks:
+        tb["turnback"] = tb.pop("station")
     for st in stations:
         st["position_m"] = positions.get(st["station"])
     summary = {
@@ -452,7 +468,7 @@ def _finish(
         "scenario": str(scenario.folder),
         "stations": stations,
         "warmup_s": warmup_s,
-        "line_capacity": metrics.line_capacity(stations),
+        "line_capacity": metrics.line_capacity(stations, turnbacks),
         # Trains that were followers at some time (dynamic coupling: those that coupled).
         "followers": len(
             set(scenario.predecessor)
@@ -462,6 +478,15 @@ def _finish(
         else 0,
         "couplings": int((couplings["event"] == "coupling").sum()),
         "decouplings": int((couplings["event"] == "decoupling").sum()),
+        "turnbacks": {
+            **_turnbacks(couplings, listener.moves.reversal_events),
+            # Reversals of the static convoys' followers: each should come after a release
+            # (releases below this: a follower turned back uncoupled, e.g. never formed again).
+            "follower_reversals": int(reversals["train"].isin(scenario.predecessor).sum())
+            if vc and scenario.coupling.mode != "dynamic"
+            else None,
+            "places": turnbacks,
+        },
         "convoys": {
             name: list(c) for name, c in zip(scenario.convoy_names, scenario.convoys, strict=True)
         },
@@ -524,6 +549,7 @@ def _finish(
     write_table(out_dir / table_file("headways", fmt), tidy(headways))
     write_table(out_dir / table_file("passes", fmt), tidy(passes))
     write_table(out_dir / table_file("couplings", fmt), couplings)
+    write_table(out_dir / table_file("turnbacks", fmt), tidy(reversals))
     stream.remove()
     figures = []
     if plots:
@@ -581,10 +607,22 @@ def format_summary(summary: dict) -> str:
             f"{f(s['mean_between_convoy_headway_s'], 13)} {f(s['mean_convoy_headway_s'], 12)}"
             f"{flag}"
         )
+    for tb in (summary.get("turnbacks") or {}).get("places", []):
+        lines.append(
+            f"turnback {tb['turnback']}: {f(tb['trains_per_h'], 0)} trains/h through it "
+            f"({tb['passes']} reversals in {f(tb['window_s'], 0, 0)} s), mean headway "
+            f"{f(tb['mean_headway_s'], 0)} s"
+        )
     cap = summary["line_capacity"]
     if cap["bottleneck_station"] is not None:
+        kind = cap.get("bottleneck_kind") or "station"
+        tied = len(cap.get("tied") or [])
+        places = len(summary["stations"]) + len((summary.get("turnbacks") or {}).get("places", []))
+        ties = f"; {tied} places tie" if tied > 1 else ""
+        ties += ": the line runs at one rate" if tied > 1 and tied == places else ""
         lines.append(
-            f"bottleneck {cap['bottleneck_station']}: {cap['trains_per_h']:.1f} trains/h, "
+            f"bottleneck {cap['bottleneck_station']} ({kind}{ties}): "
+            f"{cap['trains_per_h']:.1f} trains/h, "
             f"{cap['convoys_per_h']:.1f} convoys/h ({cap['passes']} passes in "
             f"{cap['window_s']:.0f} s after a {summary['warmup_s']:.0f} s warm-up; rates count "
             "whole convoy cycles)"
@@ -612,3 +650,17 @@ def format_summary(summary: dict) -> str:
         + (f" ({rt:.0f}x real time)" if (rt := summary["realtime_factor"]) is not None else "")
     )
     return "\n".join(lines)
+
+
+def _turnbacks(couplings, reversals: list) -> dict:
+    """Reversals SUMO made (pockets, platform turnbacks); followers released before their
+    predecessor's reversal, and how many of them coupled again later (behind any train)."""
+    released = couplings[
+        (couplings["event"] == "decoupling") & (couplings["reason"] == TURNBACK_RELEASE)
+    ]
+    later = couplings[couplings["event"] == "coupling"]
+    recoupled = sum(
+        bool(((later["follower"] == f) & (later["time"] > t)).any())
+        for f, t in zip(released["follower"], released["time"], strict=True)
+    )
+    return {"reversals": len(reversals), "releases": len(released), "recoupled": recoupled}
