@@ -407,6 +407,13 @@ CASES = {
         lambda d: edit(d / "metro.rou.xml", r'<vehicle id="c00\.2"', '<vehicle id="c00 2"'),
         r"SUMO could not start: Invalid vehicle id 'c00 2'\. Contains invalid characters",
     ),
+    # SUMO refuses to load it and writes its reason to the console only ("Process Error").
+    "train_stop_off_its_lane": (
+        lambda d: edit(
+            d / "metro.add.xml", r'startPos="100" endPos="440"', 'startPos="100" endPos="900"'
+        ),
+        r"SUMO could not start: Invalid position for trainStop 'S01'",
+    ),
     "vehicle_id_with_a_space_later": (  # routes load incrementally: c11 departs at 3300 s
         lambda d: edit(d / "metro.rou.xml", r'<vehicle id="c11\.2"', '<vehicle id="c11 2"'),
         r"SUMO stopped: Invalid vehicle id 'c11 2'\. Contains invalid characters",

@@ -180,6 +180,9 @@ def test_the_flagship_runs_both_ways_at_its_timetable(tmp_path):
         54,
         54,
     )
+    # Each pocket is busy about a third of the time (a train every 100 s, ~33 s in it).
+    for place in t["places"]:
+        assert 0.2 < place["occupancy"] < 0.5 and 20.0 < place["mean_occupied_s"] < 50.0, place
     rates = _rates(s)
     assert len(rates) == 24 and {sid[-1] for sid in rates} == {"E", "W"}
     assert all(35.5 <= r <= 37.0 for r in rates.values()), rates

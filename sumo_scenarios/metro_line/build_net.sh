@@ -2,7 +2,7 @@
 # Regenerate metro.net.xml from the plain-XML sources with the netconvert of the eclipse-sumo
 # pip wheel (no system SUMO / SUMO_HOME needed). The connections file keeps only the moves a
 # train makes, and the pockets' turn-arounds (the reversal) need --no-turnarounds false.
-# Every file here is written by `python tools/make_two_way.py sumo_scenarios/metro_line
+# The sources are written by `python tools/make_two_way.py sumo_scenarios/metro_line
 # --metro-line` (from the project root); this script rebuilds only the net.
 # Usage: ./build_net.sh [python]   (default: $PYTHON, else python3; it needs sumolib and eclipse-sumo)
 set -euo pipefail

@@ -73,8 +73,24 @@ def start(args: list[str], gui: bool = False):
     try:
         api.start([sumo_binary(gui), *args])
     except sumo_errors(api) as err:
-        raise failure(api, args, err, "SUMO could not start") from None
+        raise failure(api, args, err, "SUMO could not start", load_errors=True) from None
     return api
+
+
+def _load_errors(args: list[str]) -> list[str]:
+    """The ``Error:`` lines of SUMO loading ``args`` in a process of its own. A libsumo that
+    fails to load writes its reason ("Invalid position for trainStop 'S01_E'.") to the
+    console only (silenced during a run), not to its error log, and says "Process Error"."""
+    import subprocess
+
+    try:
+        proc = subprocess.run(
+            [sumo_binary(), *args, "--end", "0"], capture_output=True, text=True, timeout=120
+        )
+    except (OSError, subprocess.SubprocessError):
+        return []
+    text = proc.stderr + proc.stdout
+    return [ln.split("Error:", 1)[1].strip() for ln in text.splitlines() if "Error:" in ln]
 
 
 def signalling(api, args: list[str]) -> str:
@@ -91,12 +107,17 @@ def signalling(api, args: list[str]) -> str:
     return "moving_block" if moving else "fixed_block"
 
 
-def failure(api, args: list[str], err: BaseException, what: str) -> SumoError:
+def failure(
+    api, args: list[str], err: BaseException, what: str, load_errors: bool = False
+) -> SumoError:
     """The error of a SUMO that failed (``api`` is closed), with SUMO's own reason when its
     error log has one, e.g. "Invalid vehicle id 'a b'. Contains invalid characters." beside
-    the exception's "vehicle cannot be created"."""
+    the exception's "vehicle cannot be created"; ``load_errors``: SUMO failed to load its
+    inputs, and its reason is asked of a SUMO of its own when the log has none."""
     detail = str(err).strip() or type(err).__name__
     reasons = [r for r in _logged_errors(api, args) if r != detail]
+    if not reasons and load_errors:
+        reasons = [r for r in _load_errors(args) if r != detail]
     if reasons:
         detail = f"{reasons[0]} ({detail})"
     return SumoError(f"{what}: {detail}")

@@ -59,6 +59,8 @@ class UserMoves:
                 self.reversals += 1
                 self.reversal_events.append((vc.time_s, v, info["edges"][index - 1]))
                 vc.paths.offsets_dirty = True  # its follower's release point is looked at again
+                if v in fleet.handed_over:  # SUMO drops a speed command when it reverses a train
+                    vc.resend([v])
             else:
                 s_now = self._undo_or_keep(v, info, expected, s_now)
             # The odometer SUMO reports from now on, and the base that keeps the coordinate.

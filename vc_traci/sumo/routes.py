@@ -186,7 +186,7 @@ class RouteGeometry:
         signals: list[tuple[float, str, int]] = []  # (stop line [m], signal id, link index)
         junctions: list[float] = []  # stop lines before unsignalled conflicts [m]
         junction_vias: list[str] = []  # ... and the junction lane each leads into
-        reversal_index = [i for i in range(len(edges) - 1) if self._bidi(edges[i]) == edges[i + 1]]
+        reversal_index = [i for i in range(len(edges) - 1) if self.bidi(edges[i]) == edges[i + 1]]
         for i, edge in enumerate(edges):
             index_starts.append(s)
             lane = f"{edge}_0"
@@ -229,7 +229,7 @@ class RouteGeometry:
         self._cache[edges] = info
         return info
 
-    def _bidi(self, edge: str) -> str:
+    def bidi(self, edge: str) -> str:
         """The edge's bidi twin (the same track the other way), or ""."""
         if edge not in self._bidi_of:
             self._bidi_of[edge] = self.api.edge.getBidiEdge(edge)

@@ -49,7 +49,7 @@ MANAGED_OPTIONS = {
     "--end": "--end or vc.toml's end_s",
     "--stop-output": "written to sumo/stops.xml",
     "--collision-output": "written to sumo/collisions.xml",
-    "--message-log": "written to sumo/sumo.log",
+    "--message-log": "written to sumo/messages.log",
     "--error-log": "written to sumo/sumo.log",
 }
 
@@ -68,8 +68,10 @@ def sumo_args(scenario: Scenario, sumo_dir: Path, extra: list[str] | None = None
         "true",
         "--duration-log.disable",
         "true",
+        # Warnings and errors in sumo.log, the other messages beside it: one file for both
+        # loses SUMO's reason when it fails to start (the log stays empty).
         "--message-log",
-        str(sumo_dir / "sumo.log"),
+        str(sumo_dir / "messages.log"),
         "--error-log",
         str(sumo_dir / "sumo.log"),
     ]
@@ -545,6 +547,8 @@ def _finish(
     # parquet parts merged into one file.
     fmt = stream.output_format
     stream.finalize_trajectory(out_dir / table_file("trajectory", fmt))
+    if turnbacks:
+        _pocket_occupancy(out_dir, turnbacks, listener.geometry, scenario)
     write_table(out_dir / table_file("stations", fmt), tidy(stops))
     write_table(out_dir / table_file("headways", fmt), tidy(headways))
     write_table(out_dir / table_file("passes", fmt), tidy(passes))
@@ -664,3 +668,43 @@ def _turnbacks(couplings, reversals: list) -> dict:
         for f, t in zip(released["follower"], released["time"], strict=True)
     )
     return {"reversals": len(reversals), "releases": len(released), "recoupled": recoupled}
+
+
+def _pocket_occupancy(out_dir: Path, places: list[dict], geometry, scenario) -> None:
+    """Each turnback's ``occupancy``: the share of its rate window in which some part of a
+    train is on the reversing edge or its twin, and ``mean_occupied_s``, how long a train is
+    there a visit. From the trajectory's samples (every ``trajectory_every_s``): a train is
+    on the pocket while its front is, and after, while its front is less than its length
+    onto the edge it leaves the pocket by."""
+    from ..outputs import read_table
+
+    every_s = scenario.trajectory_every_s
+    traj = read_table(out_dir, "trajectory", ["time", "train", "edge", "lane_pos"], partial=False)
+    traj = traj.sort_values(["train", "time"], kind="stable")
+    lengths = {
+        v: scenario.trains.get(info.vtype, scenario.train).length_m
+        for v, info in scenario.vehicles.items()
+    }
+    length = traj["train"].map(lengths).fillna(scenario.train.length_m)
+    for tb in places:
+        twin = geometry.bidi(tb["turnback"])
+        front = traj["edge"].isin({tb["turnback"], twin} - {""})
+        # The edge a train's front runs onto out of the pocket: the next sample's after twin.
+        leaving = (traj["edge"].shift() == twin) & (traj["train"].shift() == traj["train"])
+        out_edges = set(traj.loc[leaving, "edge"]) - {twin, tb["turnback"]}
+        on = front | (traj["edge"].isin(out_edges) & (traj["lane_pos"] < length))
+        start, window_s = tb.get("window_start_s"), tb.get("window_s")
+        if start is None or not window_s:
+            tb["occupancy"] = tb["mean_occupied_s"] = None
+            continue
+        inside = (traj["time"] >= start) & (traj["time"] <= start + window_s)
+        times = traj.loc[inside, "time"].nunique()
+        tb["occupancy"] = traj.loc[inside & on, "time"].nunique() / times if times else None
+        samples = traj[on]
+        visits = int(
+            (
+                (samples["train"] != samples["train"].shift())
+                | (samples["time"].diff() > 1.5 * every_s)
+            ).sum()
+        )
+        tb["mean_occupied_s"] = len(samples) * every_s / visits if visits else None
