@@ -273,7 +273,7 @@ class Fleet:
         ft, pt = self.train_of[f], self.train_of_id(pred)
         signals = info["signals"]
         pairs = self.vc.authority.pair_indices(signals)
-        merges = self.vc.geometry.merge_signals
+        merges = self.vc.geometry.contested_signals
         gone = self.gone.get(pred, (np.nan,) * 3)
         row = {
             "f_seq": self._seq_of[f],

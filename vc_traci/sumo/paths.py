@@ -17,6 +17,13 @@ from .routes import shifted
 _log = logging.getLogger(__name__)
 
 
+def _signal_before(info: dict, point_m: float) -> float:
+    """The last rail signal of route ``info`` at or before ``point_m`` [m] (where the paths
+    part); ``point_m`` itself when none is."""
+    before = [x for x, _, _ in info["signals"] if x <= point_m + 1e-6]
+    return before[-1] if before else point_m
+
+
 class Paths:
     """Offsets between route frames, divergence and release points, reroutes."""
 
@@ -124,8 +131,7 @@ class Paths:
             off[j] = fi["index_start"][k] - pi["index_start"][qp]
             if m < len(fe) and q < len(pe):  # both go on, on different edges
                 diverge_at[j] = fi["index_start"][m]
-                before = [x for x, _, _ in fi["signals"] if x <= fi["index_start"][m] + 1e-6]
-                release_at[j] = before[-1] if before else fi["index_start"][m]
+                release_at[j] = _signal_before(fi, diverge_at[j])
                 if self.vc.coupling.cannot_stop_before(j, release_at[j]):
                     # Too late to part safely (a route changed near the junction): the convoy
                     # holds one route through it, so the follower takes its predecessor's.
@@ -188,10 +194,8 @@ class Paths:
             if not ahead or ahead[0][0] >= diverge_at[j]:
                 continue
             at, end = ahead[0]
-            fi = fleet.route_info[fleet.followers[j]]
-            before = [x for x, _, _ in fi["signals"] if x <= at + 1e-6]
             diverge_at[j] = at
-            release_at[j] = before[-1] if before else at
+            release_at[j] = _signal_before(fleet.route_info[fleet.followers[j]], at)
             if position[fleet.p_rows[j]] + off[j] > end:
                 # The predecessor has reversed there already (the follower was not released
                 # in time, or coupled late): it is coming back, not ahead. Release now.

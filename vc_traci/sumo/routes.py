@@ -32,7 +32,7 @@ class RouteGeometry:
                     into.setdefault(link[1], set()).add(link[0])
                     via_of.setdefault((link[0], link[1]), link[2])
         self._came_from = self._junction_entries()
-        self.merge_signals = {
+        self.contested_signals = {
             sig
             for (i, o), sig in self.signal_of.items()
             if len(into.get(o, ())) > 1
