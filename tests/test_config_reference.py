@@ -92,7 +92,7 @@ def test_schema_choices_are_the_code_choices():
         ("controller", "backend"): BACKENDS,
         ("controller", "infeasible_braking"): INFEASIBLE_BRAKING,
         ("coupling", "mode"): ("static", "dynamic"),
-        ("coupling", "turnback"): ("train",),
+        ("coupling", "turnback"): ("train", "convoy"),
     }
     for (table, name), code in choices.items():
         assert config_schema.key(table, name).choices == code

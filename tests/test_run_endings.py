@@ -240,6 +240,9 @@ def test_sigkill_halfway_leaves_readable_partial_parquet(tmp_path):
     proc = _start(out)
     traj = out / "trajectory.partial"
     _wait_for_rows(proc, traj, 2000)
+    # (Each flush writes the trajectory's part first: killed just after it, the same flush's
+    # first passes part could still be unwritten. Wait for one.)
+    _wait_for_rows(proc, out / "passes.partial", 1)
     os.kill(proc.pid, signal.SIGKILL)
     proc.communicate()
     assert proc.returncode == -signal.SIGKILL

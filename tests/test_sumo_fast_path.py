@@ -59,13 +59,15 @@ def test_metro_line_fast_path_is_the_reference(tmp_path):
 
 
 def test_dynamic_circuit_fast_path_is_the_reference(tmp_path):
-    """Merges, reroutes, couplings and releases (circuit seed 2 with dynamic coupling)."""
+    """Merges, reroutes, couplings and releases (circuit seed 10 with dynamic coupling: it
+    hands steps back for both reasons; seed 2 no longer has implausible packets since each
+    stop is planned at its own lap's call)."""
     sys.path.insert(0, str(ROOT / "tools"))
     try:
         from make_circuit import write_circuit
     finally:
         sys.path.remove(str(ROOT / "tools"))
-    folder = write_circuit(tmp_path / "circuit", n_trains=30, seed=2)
+    folder = write_circuit(tmp_path / "circuit", n_trains=30, seed=10)
     text = (folder / "vc.toml").read_text()
     (folder / "vc.toml").write_text(
         text[: text.index("[convoys]")] + '[coupling]\nmode = "dynamic"\n'

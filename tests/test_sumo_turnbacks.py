@@ -1,7 +1,8 @@
 """Two-direction lines whose trains turn back in a pocket beyond each terminal
-(``tools/make_two_way.py``), under ``coupling.turnback = "train"``: each follower is released
+(``tools/make_two_way.py``). Under ``coupling.turnback = "train"`` each follower is released
 before its predecessor's reversal, every train turns back on its own under the line's
-signals, and the convoy couples again after it. Real SUMO (libsumo), one child interpreter
+signals, and the convoy couples again after it; under ``"convoy"`` the convoy runs into the
+pocket as one and leaves it in reversed order. Real SUMO (libsumo), one child interpreter
 per run.
 
 Without the release (the mutant ``reversal-not-released``) the follower reads its reversed
@@ -106,13 +107,16 @@ def test_static_convoys_turn_back_train_by_train_and_form_again(tmp_path):
     assert within.max() < 30.0, within
 
 
-def test_a_follower_behind_a_predecessor_that_has_reversed_is_released_at_once(tmp_path):
-    """Dynamic coupling, four trains, a long crossover: a follower dwelling at its own stop
-    falls ~600 m behind, and its predecessor reverses before the follower reaches its
-    release point. From then the predecessor is coming back: the follower is released at
-    once, in the step it reversed. (Before, its release point was forgotten when the
-    predecessor coupled again: it followed into the pocket, stood at the buffer, and the run
-    deadlocked.)"""
+def test_dynamic_followers_with_their_own_dwells_keep_up_and_make_every_stop(tmp_path):
+    """Dynamic coupling, four trains, a long crossover, followers keeping their own dwells.
+    Here a follower once fell ~600 m behind: its stop plan mapped a station the route passes
+    twice to its last call, so it dwelt where it should not and missed calls (43 of 48 stops
+    made). Its predecessor then reversed before it reached its release point, its release
+    point was forgotten, and it followed into the pocket: a deadlock. Each call is now planned
+    at its own occurrence of the station: all 48 stops are made, no follower is ever coupled
+    on a pocket track, and every release comes before the predecessor reverses. (A follower
+    whose predecessor has reversed is still released at once: a guard this line no longer
+    reaches.)"""
     folder = _line(
         tmp_path, "line", stations=3, pocket_m=150.0, groups=(4,), headway_s=200.0,
         trips=2, dynamic=True, crossover_m=430.0,
@@ -121,17 +125,9 @@ def test_a_follower_behind_a_predecessor_that_has_reversed_is_released_at_once(t
     _assert_safe(s)
     traj = pd.read_csv(tmp_path / "vc" / "trajectory.csv")
     assert not traj[traj["gap"].notna() & traj["edge"].isin(["pE", "pW"])].size
-    events = pd.read_csv(tmp_path / "vc" / "couplings.csv")
-    reversed_at = pd.read_csv(tmp_path / "vc" / "turnbacks.csv")
-    late = [
-        r.follower
-        for r in events[events["reason"] == "predecessor turns back ahead"].itertuples()
-        if (
-            (reversed_at["train"] == r.predecessor)
-            & reversed_at["time"].between(r.time - 0.5, r.time)
-        ).any()
-    ]
-    assert late, "the case did not arise: no follower released after its predecessor reversed"
+    stops = pd.read_csv(tmp_path / "vc" / "stations.csv")
+    assert (stops.groupby("train").size() == 12).all() and len(stops) == 48, stops
+    assert s["turnbacks"]["releases"] == s["turnbacks"]["recoupled"] == 9, s["turnbacks"]
 
 
 def test_dynamic_coupling_couples_again_after_every_turnback(tmp_path):
@@ -167,25 +163,79 @@ def test_a_follower_never_follows_into_the_pocket(tmp_path):
 
 
 def test_the_flagship_runs_both_ways_at_its_timetable(tmp_path):
-    """sumo_scenarios/metro_line: 9 convoys of 3, two round trips, a pocket at each end. Every
-    platform of both directions at the timetable's 36 trains/h (whole convoy cycles: 36.0 to
-    36.5), every train turned back 3 times, every follower released before each of its
-    predecessor's reversals and formed again after it."""
+    """sumo_scenarios/metro_line (``turnback = "convoy"``): 9 convoys of 3, two round trips,
+    a pocket at each end. Every platform of both directions at the timetable's 36 trains/h
+    (whole convoy cycles: 36.0 to 36.2), every train turned back 3 times, each convoy as one
+    (27 turnbacks, 54 couplings in reversed order), and every timetabled stop made (1,296)."""
     s = _run(ROOT / "sumo_scenarios" / "metro_line", tmp_path / "vc")
     _assert_safe(s)
     t = s["turnbacks"]
-    assert (t["reversals"], t["follower_reversals"], t["releases"], t["recoupled"]) == (
-        81,
-        54,
-        54,
-        54,
-    )
-    # Each pocket is busy about a third of the time (a train every 100 s, ~33 s in it).
+    assert (t["reversals"], t["follower_reversals"], t["releases"]) == (81, 54, 0)
+    assert (t["convoy_turnbacks"], t["reversed_couplings"]) == (27, 54)
+    # Each pocket is busy about a third of the time: a convoy every 300 s, each train ~71 s
+    # in it (the convoy stands there until its last train is in).
     for place in t["places"]:
-        assert 0.2 < place["occupancy"] < 0.5 and 20.0 < place["mean_occupied_s"] < 50.0, place
+        assert 0.2 < place["occupancy"] < 0.5 and 50.0 < place["mean_occupied_s"] < 90.0, place
     rates = _rates(s)
     assert len(rates) == 24 and {sid[-1] for sid in rates} == {"E", "W"}
     assert all(35.5 <= r <= 37.0 for r in rates.values()), rates
+    stops = pd.read_csv(tmp_path / "vc" / "stations.csv")
+    assert len(stops) == 27 * 48, stops.groupby("train").size()
+
+
+def test_a_convoy_turns_back_as_one_in_a_pocket_that_holds_it(tmp_path):
+    """``turnback = "convoy"``, convoys of 4, 3, 2 and 1, two round trips, a pocket just long
+    enough for the 4 (4 x 100 m + 3 x (d0 + 1 m) + 1 m = 434 m; the generator's 450 m pocket
+    is a 447 m track). Each convoy runs in as one, stands, and leaves in reversed order: the last
+    train in leads out, each other couples behind the one that stood behind it. Every
+    timetabled stop is made, and no platform runs slower than in SUMO's own run."""
+    folder = _line(tmp_path, "line", groups=(4, 3, 2, 1), trips=2, headway_s=400.0,
+                   policy="convoy")  # fmt: skip
+    s = _run(folder, tmp_path / "vc")
+    alone = _run(folder, tmp_path / "alone", vc=False)
+    _assert_safe(s)
+    t = s["turnbacks"]
+    # 10 trains x 3 reversals; 3 multi-train convoys x 3 turnbacks; 6 followers x 3.
+    assert (t["reversals"], t["convoy_turnbacks"], t["reversed_couplings"]) == (30, 9, 18)
+    assert t["releases"] == 0
+    events = pd.read_csv(tmp_path / "vc" / "couplings.csv")
+    order = {c: [f"{c}.{k}" for k in range(n)] for c, n in (("c00", 4), ("c01", 3), ("c02", 2))}
+    for convoy, trains in order.items():
+        g = events[events["follower"].str.startswith(convoy + ".")]
+        coupled = g[g["event"] == "coupling"]
+        assert (coupled["reason"] == "convoy turned back as one").all(), g
+        # Each turnback reverses the order: a predecessor -> follower chain, front first.
+        for k, (_, turn) in enumerate(coupled.groupby(coupled["time"].round(-1))):
+            chain = trains[::-1] if k % 2 == 0 else trains
+            pairs = set(zip(turn["predecessor"], turn["follower"], strict=True))
+            assert pairs == set(zip(chain[:-1], chain[1:], strict=True)), (convoy, turn)
+    # Never both directions' trains on one pocket track in SUMO's wrong order: no deadlock,
+    # and every stop of the timetable made, as SUMO alone makes them.
+    stops = pd.read_csv(tmp_path / "vc" / "stations.csv")
+    alone_stops = pd.read_csv(tmp_path / "alone" / "stations.csv")
+    assert len(stops) == len(alone_stops) == 10 * 20, len(stops)
+    # Never below SUMO's own rate by more than 1 train/h. Measured: VC 31.5-31.9 trains/h,
+    # SUMO alone 30.1 on every platform: SUMO spreads each convoy over ~95 s a train, VC
+    # runs it ~8 s apart, so the same 19 passes come in a window ~100 s shorter.
+    vc_rates, sumo_rates = _rates(s), _rates(alone)
+    for sid, rate in vc_rates.items():
+        assert rate >= sumo_rates[sid] - 1.0, (sid, rate, sumo_rates[sid])
+
+
+def test_a_pocket_too_short_for_the_convoy_is_a_load_error(tmp_path, capsys):
+    """``turnback = "convoy"`` with a convoy of 3 (323 m standing d0 + 1 m apart, 1 m short of
+    the end) and a 300 m pocket: refused on load in one line naming the convoy, the track and
+    both lengths, exit 2, nothing written."""
+    from vc_traci.cli import main
+
+    folder = _line(tmp_path, "line", groups=(3,), trips=1, pocket_m=300.0, policy="convoy")
+    out = tmp_path / "out"
+    assert main(["run", str(folder), "--out", str(out), "--no-progress"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.count("\n") == 0, err
+    assert "convoys[0]" in err and "'c00.0', 'c00.1', 'c00.2'" in err, err
+    assert "needs 323 m" in err and "'pE'" in err and "is 297.25 m" in err, err
+    assert not out.exists() or not any(out.iterdir())
 
 
 def test_compare_refuses_a_line_that_turns_back(tmp_path, capsys):

@@ -159,9 +159,10 @@ def test_circuit_dynamic_follower_takes_the_predecessors_route_when_too_late_to_
     """A predecessor rerouted onto another path (the rerouter at X draws another lap) while
     its follower is too close to the next signal to stop at SB. Releasing it there made SUMO
     stop it at 14 m/s^2 and its own follower hit it (seed 4 before the fix: margin -44.5 m,
-    1 collision); now it takes its predecessor's route through (seed 1: E2_05 at 480.8 s)."""
-    folder = _dynamic_circuit(tmp_path, seed=1)
-    s = run_child(folder, tmp_path / "out", True, 600.0)
+    1 collision); now it takes its predecessor's route through (seed 7: E1_07 at 752.1 s;
+    seed 1 had one at 480.8 s until each stop was planned at its own lap's call)."""
+    folder = _dynamic_circuit(tmp_path, seed=7)
+    s = run_child(folder, tmp_path / "out", True, 800.0)
     assert s["collisions"] == 0 and s["min_rbd_margin_m"] >= -0.01
     events = read_table(tmp_path / "out", "couplings")
     assert "route_taken" in set(events["event"]) and s["couplings"] > 0

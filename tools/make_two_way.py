@@ -327,9 +327,10 @@ mass_kg = 383000.0
 length_m = 100.0
 
 [coupling]
-# At each terminal a train reverses in the pocket beyond it: its follower is released before
-# the pocket's signal, every train turns back on its own, and the convoy forms again after it.
-turnback = "train"
+# At each terminal the convoy turns back as one: it runs into the pocket beyond the platform
+# (450 m: it holds the convoy), stands, reverses, and leaves in reversed order, the last train
+# in leading. "train": each train turns back on its own and the convoy forms again after it.
+turnback = "convoy"
 
 [convoys]
 # cNN.k: convoy NN, position k (0 = leader)

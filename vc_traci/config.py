@@ -35,6 +35,12 @@ RAIL_CLASSES = frozenset(
 # The keys each table accepts: the schema's (config_schema.py, also the reference in
 # docs/configuration.md).
 _TOP_KEYS = config_schema.names("")
+# coupling.turnback = "convoy": a convoy's leader stops this far short of the end of the
+# track it reverses on [m] (its followers close up behind it).
+POCKET_END_M = 1.0
+# ... and its trains stand up to d0 + this apart there [m] (a waiting train stops d0 + 0.5 m
+# behind the one ahead; the last one in closes up under the controller to about d0).
+STANDING_SLACK_M = 1.0
 _CONVOY_KEYS = config_schema.names("convoys")
 _T2T_KEYS = config_schema.names("t2t")
 _DELAY_KEYS = config_schema.names("t2t.delays")
@@ -839,6 +845,45 @@ def _check_platforms(convoys, vehicles, trains, train, d0_m: float, platforms, s
                 )
 
 
+def read_bidi_edges(path: Path) -> dict[str, tuple[str, float]]:
+    """Every edge of the network with a bidi twin: id -> (twin id, its first lane's length [m])
+    (the tracks a route may reverse on)."""
+    out = {}
+    with _open_xml(path) as fh:
+        for _, elem in ET.iterparse(fh, events=("end",)):
+            if elem.tag == "edge":
+                lane = elem.find("lane")
+                if elem.get("bidi") and lane is not None and elem.get("function") != "internal":
+                    length = _number_or_none(lane.get("length"))
+                    if length is not None:
+                        out[elem.get("id")] = (elem.get("bidi"), length)
+                elem.clear()
+    return out
+
+
+def _check_pockets(convoys, vehicles, trains, train, d0_m: float, bidi, src) -> None:
+    """``coupling.turnback = "convoy"``: the whole convoy, standing d0 + STANDING_SLACK_M apart
+    behind a leader stopped POCKET_END_M short of the end, fits every track its leader's route
+    reverses on."""
+    for i, c in enumerate(convoys):
+        lengths = [trains.get(vehicles[t].vtype, train).length_m for t in c]
+        need = sum(lengths) + (len(c) - 1) * (d0_m + STANDING_SLACK_M) + POCKET_END_M
+        route = vehicles[c[0]].route
+        for a, b in zip(route, route[1:], strict=False):
+            if a in bidi and bidi[a][0] == b and bidi[a][1] + 1e-6 < need:
+                raise ConfigError(
+                    f"convoys[{i}]",
+                    f"convoy {list(c)} needs {need:g} m to turn back as one (its trains "
+                    f"{sum(lengths):g} m, d0 + {STANDING_SLACK_M:g} = "
+                    f"{d0_m + STANDING_SLACK_M:g} m apart, {POCKET_END_M:g} m short of the end) "
+                    f"but the track it reverses on, {a!r}, is {bidi[a][1]:g} m: "
+                    'under coupling.turnback = "convoy" the whole convoy stands there to '
+                    "reverse; lengthen that track, shorten the convoy or set coupling.turnback "
+                    '= "train"',
+                    src,
+                )
+
+
 def _prevalidate_params(cls, data: dict, prefix: str, source: str) -> None:
     """Keys, types and magnitudes of a [controller]/[train] table before the dataclass sees
     them; the keys and their types are the schema's."""
@@ -1052,6 +1097,23 @@ def load_scenario(path: str | Path) -> Scenario:
     _check_vtype_physics(convoys, vehicles, vtypes, trains, train, src)
     if coupling.mode == "dynamic":
         _check_candidate_braking(vehicles, vtypes, trains, train, src)
+    if coupling.turnback == "convoy":
+        if coupling.mode == "dynamic":
+            raise ConfigError(
+                "coupling.turnback",
+                '"convoy" turns back the static convoys of [convoys] as one; under '
+                'coupling.mode = "dynamic" convoys form as trains meet: use "train"',
+                src,
+            )
+        _check_pockets(
+            convoys,
+            vehicles,
+            trains,
+            train,
+            controller.d0_m,
+            read_bidi_edges(files["net-file"][0]),
+            src,
+        )
     if policy == "convoy":
         _check_platforms(
             convoys, vehicles, trains, train, controller.d0_m, read_platforms(roots), src

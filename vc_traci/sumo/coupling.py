@@ -18,6 +18,7 @@ from .rail_rules import (
     STOP_LINE_M,
     release_distance_m,
 )
+from .stop_plans import NO_UNTIL
 
 _log = logging.getLogger(__name__)
 # couplings table: one row per coupling or decoupling (time [s], position along the follower's
@@ -215,20 +216,18 @@ class Coupling:
         api.vehicle.setSpeed(f, -1.0)
         api.vehicle.setSpeedMode(f, SPEED_MODE_SUMO)
         reach = pos + v * v / (2.0 * self.vc.fleet.train_of[f].service_brake) + STOP_LINE_M
-        points = self.vc.plans.stop_points(f)
         remaining = list(self.vc.plans.stop_ids.get(f, []))
         dwelling = self.vc.plans.dwelling(f)
+        first = []
         if dwelling is not None:  # the rest of its dwell, at the platform it stands at
             k, left_s = dwelling
             remaining = remaining[k:]
-            remaining[0] = (remaining[0][0], left_s)
-            points[remaining[0][0]] = np.inf
-        for sid, duration in remaining:
-            if points.get(sid, -np.inf) > reach:
-                try:
-                    api.vehicle.setBusStop(f, sid, duration=duration)
-                except api.TraCIException as err:
-                    _log.warning("released %s: stop %s not restored: %s", f, sid, err)
+            first, remaining = (
+                [remaining[0]._replace(dwell_s=left_s, until_s=NO_UNTIL)],
+                remaining[1:],
+            )
+        # The calls it can still brake for, each at its own occurrence of its station.
+        self.vc.plans.restore(f, first + [st for st in remaining if st.end_m > reach])
         edge = self.vc.readings.road(i)
         self.vc.fleet.drop_follower(f)
         pred = self.vc.fleet.predecessor_of.pop(f, None)
@@ -238,11 +237,18 @@ class Coupling:
         self.vc.fleet.rebuild()
 
     def convoy_of(self, f: str) -> set[str]:
+        """f and the trains ahead of it in its convoy, through those waiting for it on the
+        track they turn back on (``turnback``: released to SUMO there, still its convoy)."""
         members, v = {f}, f
-        while v in self.vc.fleet.predecessor_of:
-            v = self.vc.fleet.predecessor_of[v]
-            members.add(v)
-        return members
+        waiting = self.vc.turnbacks.stood_behind
+        while True:
+            nxt = self.vc.fleet.predecessor_of.get(v)
+            if nxt is None:
+                nxt = waiting.get(v)
+            if nxt is None or nxt in members:
+                return members
+            members.add(nxt)
+            v = nxt
 
     def hand_over(self, vid: str, position_m: float) -> None:
         """Put a train under the controller: speed mode 0 (SUMO applies the commanded speed
@@ -250,12 +256,7 @@ class Coupling:
         remaining stops kept as the plan, the train ahead watched for the authority."""
         api = self.vc.api
         api.vehicle.setSpeedMode(vid, SPEED_MODE_COMMANDED)
-        points = self.vc.plans.stop_points(vid)
-        self.vc.plans.stop_ids[vid] = [
-            (st.stoppingPlaceID, st.duration)
-            for st in api.vehicle.getStops(vid)
-            if st.stoppingPlaceID in points and points[st.stoppingPlaceID] > position_m
-        ]
+        self.vc.plans.stop_ids[vid] = self.vc.plans.from_sumo(vid, position_m)
         self.vc.plans.stop_plan[vid] = self.vc.plans.plan(vid, self.vc.plans.stop_ids[vid])
         self.vc.authority.watch_leader(vid)
         self.vc.fleet.enlist(vid)

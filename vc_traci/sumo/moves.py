@@ -61,6 +61,8 @@ class UserMoves:
                 vc.paths.offsets_dirty = True  # its follower's release point is looked at again
                 if v in fleet.handed_over:  # SUMO drops a speed command when it reverses a train
                     vc.resend([v])
+                if vc.turnbacks.active:
+                    vc.turnbacks.reversed_now.append(v)
             else:
                 s_now = self._undo_or_keep(v, info, expected, s_now)
             # The odometer SUMO reports from now on, and the base that keeps the coordinate.

@@ -173,9 +173,11 @@ class Paths:
         the reversing edge, as at a divergence, and never follows it onto that edge. The
         reversing edge's start in the follower's frame is the place the paths part.
         (``coupling.turnback = "train"``: each train turns back on its own under the line's
-        signalling, and the convoy forms again after it.) Returns which followers part from
-        their predecessor there."""
-        fleet = self.vc.fleet
+        signalling, and the convoy forms again after it.) Under ``"convoy"`` a follower that
+        reverses there too follows its predecessor in (``turnback``). Returns which followers
+        part from their predecessor there."""
+        fleet, turnbacks = self.vc.fleet, self.vc.turnbacks
+        convoy = turnbacks.active
         turning = np.zeros(len(fleet.followers), dtype=bool)
         position = self.vc.readings.position
         for j in np.flatnonzero(fleet.p_rows >= 0).tolist():
@@ -187,16 +189,20 @@ class Paths:
             # follower's frame: ahead of the predecessor, or already behind it.
             f_pos, starts = float(position[fleet.f_rows[j]]), pi["index_start"]
             ahead = [
-                (s + off[j], starts[k + 1] + off[j])
+                (s + off[j], starts[k + 1] + off[j], k)
                 for k, s in zip(pi["reversal_index"], pi["reversals"], strict=True)
                 if starts[k + 1] + off[j] > f_pos
             ]
             if not ahead or ahead[0][0] >= diverge_at[j]:
                 continue
-            at, end = ahead[0]
+            at, end, k = ahead[0]
+            f, p = fleet.followers[j], fleet.predecessor_of[fleet.followers[j]]
+            reversed_ = bool(position[fleet.p_rows[j]] + off[j] > end)
+            if convoy and not reversed_ and turnbacks.reverses_at(f, p, k):
+                continue  # it follows its predecessor in (``turnback``)
             diverge_at[j] = at
-            release_at[j] = _signal_before(fleet.route_info[fleet.followers[j]], at)
-            if position[fleet.p_rows[j]] + off[j] > end:
+            release_at[j] = _signal_before(fleet.route_info[f], at)
+            if reversed_:
                 # The predecessor has reversed there already (the follower was not released
                 # in time, or coupled late): it is coming back, not ahead. Release now.
                 release_at[j] = -np.inf
@@ -251,7 +257,7 @@ class Paths:
         # y's stations in x's frame: shift by the offset of the common edge.
         shift = xi["index_start"][k] - yi["index_start"][qy]
         if y in self.vc.fleet.handed_over:
-            y_stops = {sid for sid, _ in self.vc.plans.stop_ids.get(y, [])}
+            y_stops = {st.station for st in self.vc.plans.stop_ids.get(y, [])}
             y_stops &= {sid for sid, a, b in yi["stations"] if stretch[0] < b + shift < stretch[1]}
         else:
             y_stops = stops(y, yi, shift)

@@ -17,7 +17,8 @@ Each step, after SUMO has moved, the listener runs its parts in a fixed order (`
 1. ``fleet`` (:mod:`.fleet`): trains that came and went; their rows and the follower table;
 2. ``readings`` (:mod:`.readings`): every tracked vehicle's position and speed; the leaders
    (``authority``) and route changes (``paths``) read with them;
-3. ``coupling`` (:mod:`.coupling`): dynamic couplings, releases;
+3. ``coupling`` (:mod:`.coupling`): dynamic couplings, releases; ``turnbacks``
+   (:mod:`.turnback`): convoys that turn back as one (``coupling.turnback = "convoy"``);
 4. ``paths`` (:mod:`.paths`): predecessors in their followers' route frames, divergences;
 5. ``authority`` (:mod:`.authority`): red signals and trains ahead, the step's speed limit;
 6. the control step (:class:`vc_traci.control.follower_step.FollowerStep`): each predecessor's
@@ -59,6 +60,7 @@ from .rail_rules import INVALID, TELEPORT_OPTIONS
 from .readings import Readings
 from .routes import RouteGeometry
 from .stop_plans import StopPlans
+from .turnback import ConvoyTurnbacks
 
 __all__ = ["COUPLING_COLUMNS", "INVALID", "TELEPORT_OPTIONS", "VirtualCouplingListener"]
 _log = logging.getLogger(__name__)
@@ -193,6 +195,7 @@ class VirtualCouplingListener(StepListener):
         self.paths = Paths(self, routes_can_change)
         self.authority = Authority(self)
         self.coupling = Coupling(self)
+        self.turnbacks = ConvoyTurnbacks(self)
         self.plans = StopPlans(self)
         self.fused = FusedStep(self)
         self.fleet.rebuild()
@@ -207,6 +210,7 @@ class VirtualCouplingListener(StepListener):
         self.authority.read_leaders()  # SUMO's state after a step depends on which were read
         paths.note_routes(*routes)
         coupling.look_for_couplings()
+        self.turnbacks.update()
         if not (self.control and fleet.followers):
             self.last_output = None
             self._resend.clear()

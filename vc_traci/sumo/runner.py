@@ -30,6 +30,7 @@ from .moves import TURNBACK_COLUMNS
 from .plugin import COUPLING_COLUMNS, TELEPORT_OPTIONS, VirtualCouplingListener
 from .recorder import RunRecorder
 from .streams import PartialOutputs, remove_tables, write_table
+from .turnback import LEAD_REASON, REFORM_REASON
 from .watch import MotionWatch
 
 GUI_DELAY_MS = 100  # sumo-gui's pause per step, so trains can be followed
@@ -617,6 +618,14 @@ def format_summary(summary: dict) -> str:
             f"({tb['passes']} reversals in {f(tb['window_s'], 0, 0)} s), mean headway "
             f"{f(tb['mean_headway_s'], 0)} s"
         )
+    tb = summary.get("turnbacks") or {}
+    if tb.get("reversals"):
+        lines.append(
+            f"turnbacks: {tb['reversals']} reversals; convoys turned back as one "
+            f"{tb.get('convoy_turnbacks', 0)} (couplings in reversed order "
+            f"{tb.get('reversed_couplings', 0)}); followers released before a reversal "
+            f"{tb['releases']}, coupled again {tb['recoupled']}"
+        )
     cap = summary["line_capacity"]
     if cap["bottleneck_station"] is not None:
         kind = cap.get("bottleneck_kind") or "station"
@@ -658,7 +667,8 @@ def format_summary(summary: dict) -> str:
 
 def _turnbacks(couplings, reversals: list) -> dict:
     """Reversals SUMO made (pockets, platform turnbacks); followers released before their
-    predecessor's reversal, and how many of them coupled again later (behind any train)."""
+    predecessor's reversal, and how many of them coupled again later (behind any train);
+    convoys that turned back as one and their couplings in reversed order."""
     released = couplings[
         (couplings["event"] == "decoupling") & (couplings["reason"] == TURNBACK_RELEASE)
     ]
@@ -667,7 +677,19 @@ def _turnbacks(couplings, reversals: list) -> dict:
         bool(((later["follower"] == f) & (later["time"] > t)).any())
         for f, t in zip(released["follower"], released["time"], strict=True)
     )
-    return {"reversals": len(reversals), "releases": len(released), "recoupled": recoupled}
+    return {
+        "reversals": len(reversals),
+        "releases": len(released),
+        "recoupled": recoupled,
+        # coupling.turnback = "convoy": convoys that turned back as one (one train leads
+        # each out), and the couplings that formed them again in reversed order.
+        "convoy_turnbacks": int(
+            ((couplings["event"] == "decoupling") & (couplings["reason"] == LEAD_REASON)).sum()
+        ),
+        "reversed_couplings": int(
+            ((couplings["event"] == "coupling") & (couplings["reason"] == REFORM_REASON)).sum()
+        ),
+    }
 
 
 def _pocket_occupancy(out_dir: Path, places: list[dict], geometry, scenario) -> None:

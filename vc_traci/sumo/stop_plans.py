@@ -7,10 +7,33 @@ ones it can still brake for back as SUMO stops.
 
 from __future__ import annotations
 
+import logging
+from typing import NamedTuple
+
 import numpy as np
 
 from ..control.stopping import StationStops
 from .routes import padded
+
+_log = logging.getLogger(__name__)
+
+
+# SUMO's "not given" for a stop's until [s].
+NO_UNTIL = -1073741824.0
+# A train standing with its front up to this far past a platform's end is at it [m].
+AT_PLATFORM_M = 1.0
+STOP_AT_BUS_STOP = 8  # insertStop flags: the edge argument is a busStop/trainStop id
+
+
+class PlannedStop(NamedTuple):
+    """One call at a station on a train's route: which occurrence of the station (a route
+    that passes it twice calls twice), its dwell and SUMO ``until``, its platform [m]."""
+
+    station: str
+    dwell_s: float
+    until_s: float  # NO_UNTIL: none
+    start_m: float  # platform start in the train's route frame
+    end_m: float  # platform end (the stop point)
 
 
 class StopPlans:
@@ -20,7 +43,7 @@ class StopPlans:
         self.vc = vc
         # Sequential station policy: each follower's own stops (stop point [m], dwell [s]).
         self.stop_plan: dict[str, list[tuple[float, float]]] = {}
-        self.stop_ids: dict[str, list[tuple[str, float]]] = {}  # (station, dwell) still ahead
+        self.stop_ids: dict[str, list[PlannedStop]] = {}  # each follower's calls still ahead
         self.stops: StationStops | None = None
         self._stop_followers: list[str] = []
         # Followers that keep their own timetabled dwell under the ``convoy`` policy: those
@@ -34,10 +57,18 @@ class StopPlans:
         (``take_sumo_stops``)."""
         if v not in self.stop_ids:
             return
-        points = self.stop_points(v)
-        ahead = [(sid, d) for sid, d in self.stop_ids[v] if points.get(sid, -1) > position_m]
+        # The calls still ahead, matched again in order on the new route.
+        ahead = self.match(
+            v,
+            [
+                (st.station, st.dwell_s, st.until_s)
+                for st in self.stop_ids[v]
+                if st.end_m > position_m - AT_PLATFORM_M
+            ],
+            position_m,
+        )
         if v in self.vc.fleet.handed_over:
-            ahead = self.take_sumo_stops(v, ahead, points, position_m)
+            ahead = self.take_sumo_stops(v, ahead, position_m)
         self.stop_ids[v] = ahead
         self.stop_plan[v] = self.plan(v, ahead)
         self.stop_state.pop(v, None)
@@ -55,14 +86,55 @@ class StopPlans:
         else:
             self.stops = None
 
-    def stop_points(self, vid: str) -> dict[str, float]:
-        """Stop point (platform end) of each station on vid's route [m in its frame]."""
-        return {sid: end for sid, _, end in self.vc.fleet.route_info[vid]["stations"]}
+    def match(self, vid: str, stops, from_m: float) -> list[PlannedStop]:
+        """``stops`` ((station, dwell [s], until [s]) in order, as SUMO lists them) as calls
+        on vid's route: each at the first occurrence of its station after the one before,
+        from ``from_m`` on (a train standing at a platform is at it). A station not ahead on
+        the route is left out."""
+        occurrences = self.vc.fleet.route_info[vid]["stations"]
+        out, k = [], 0
+        for sid, dwell, until in stops:
+            i = next(
+                (
+                    i
+                    for i in range(k, len(occurrences))
+                    if occurrences[i][0] == sid and occurrences[i][2] > from_m - AT_PLATFORM_M
+                ),
+                None,
+            )
+            if i is None:
+                continue
+            _, a, b = occurrences[i]
+            out.append(PlannedStop(sid, float(dwell), float(until), a, b))
+            k = i + 1
+        return out
 
-    def plan(self, vid: str, stops: list[tuple[str, float]]) -> list[tuple[float, float, float]]:
+    def from_sumo(self, vid: str, from_m: float) -> list[PlannedStop]:
+        """vid's SUMO stops at stations (``getStops``) as calls on its route."""
+        until = [
+            (st.stoppingPlaceID, st.duration, st.until if st.until >= 0 else NO_UNTIL)
+            for st in self.vc.api.vehicle.getStops(vid)
+            if st.stoppingPlaceID
+        ]
+        return self.match(vid, until, from_m)
+
+    def restore(self, vid: str, calls: list[PlannedStop]) -> None:
+        """Give ``calls`` back to SUMO as stops, in order (after any it has): each at its own
+        occurrence of the station, with its dwell and until."""
+        api = self.vc.api
+        k = len(api.vehicle.getStops(vid))
+        for st in calls:
+            try:
+                api.vehicle.insertStop(
+                    vid, k, st.station, 0.0, 0, st.dwell_s, STOP_AT_BUS_STOP, NO_UNTIL, st.until_s
+                )
+                k += 1
+            except api.TraCIException as err:
+                _log.warning("%s: stop at %s not restored: %s", vid, st.station, err)
+
+    def plan(self, vid: str, stops: list[PlannedStop]) -> list[tuple[float, float, float]]:
         """(stop point, dwell [s], platform start) [m in vid's route frame] of ``stops``."""
-        at = {sid: (a, b) for sid, a, b in self.vc.fleet.route_info[vid]["stations"]}
-        return [(at[sid][1], d, at[sid][0]) for sid, d in stops]
+        return [(st.end_m, st.dwell_s, st.start_m) for st in stops]
 
     def dwelling(self, f: str) -> tuple[int, float] | None:
         """(index into its stops, dwell left [s]) of a follower dwelling under the
@@ -107,21 +179,14 @@ class StopPlans:
         while self.vc.api.vehicle.getStops(vid):
             self.vc.api.vehicle.replaceStop(vid, 0, "")
 
-    def take_sumo_stops(self, v: str, ahead: list, points: dict, position_m: float) -> list:
+    def take_sumo_stops(self, v: str, ahead: list[PlannedStop], position_m: float) -> list:
         """A follower's new route (a rerouter's named route) brings SUMO stops along. SUMO's
         stops override setSpeed, so, as at the hand-over, the controller's plan takes them
         over (in route order) and SUMO's are removed."""
-        api = self.vc.api
-        sumo_stops = api.vehicle.getStops(v)
-        if not sumo_stops:
+        sumo = self.from_sumo(v, position_m)
+        if not sumo:
             return ahead
-        have = {sid for sid, _ in ahead}
-        extra = [
-            (st.stoppingPlaceID, st.duration)
-            for st in sumo_stops
-            if st.stoppingPlaceID in points
-            and st.stoppingPlaceID not in have
-            and points[st.stoppingPlaceID] > position_m
-        ]
+        have = {(st.station, st.end_m) for st in ahead}
+        extra = [st for st in sumo if (st.station, st.end_m) not in have]
         self.remove_sumo_stops(v)
-        return sorted(ahead + extra, key=lambda stop: points[stop[0]])
+        return sorted(ahead + extra, key=lambda st: st.end_m)
