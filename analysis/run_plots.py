@@ -152,8 +152,14 @@ def plot_rbd_margin(run_dir: Path, path: Path | None = None) -> Path | None:
         return None
     traj["margin"] = traj["gap"] - traj["safe_gap"]
     fig, ax = plt.subplots(figsize=(11, 4.5))
+    # A train is a follower for stretches (released, coupled again, turned back as a convoy
+    # in reversed order): no line across the time it was none.
+    steps = np.diff(np.unique(traj["time"].to_numpy()))
+    sample_s = float(steps.min()) if len(steps) else 1.0
     for _, g in traj.groupby("train", sort=False):
-        ax.plot(g["time"] / 60.0, g["margin"], lw=0.5, alpha=0.7)
+        t, m = g["time"].to_numpy() / 60.0, g["margin"].to_numpy()
+        cut = np.flatnonzero(np.diff(t) * 60.0 > 1.5 * sample_s) + 1
+        ax.plot(np.insert(t, cut, np.nan), np.insert(m, cut, np.nan), lw=0.5, alpha=0.7)
     worst = float(traj["margin"].min())
     ax.axhline(0.0, color="crimson", lw=1.0, label="RBD (5): margin 0")
     ax.set_yscale("symlog", linthresh=0.1)
