@@ -222,6 +222,73 @@ def test_a_convoy_turns_back_as_one_in_a_pocket_that_holds_it(tmp_path):
         assert rate >= sumo_rates[sid] - 1.0, (sid, rate, sumo_rates[sid])
 
 
+def test_a_convoy_waits_in_the_pocket_for_its_last_train_held_back_by_a_late_link(tmp_path):
+    """``"convoy"``: every packet on c02.1 -> c02.2 1 s late (beyond tau_max) while the convoy
+    of 3 runs to the east pocket. c02.2 falls ~340 m behind; c02.1 waits in the pocket (SUMO's,
+    at a stop), and c02.2 must pass the pocket's red behind it as behind its own convoy. (With
+    the waiting trains counted as outsiders, that red held c02.2 for good: a deadlock.)"""
+    folder = _line(tmp_path, "line", policy="convoy")  # groups 1, 2, 3
+    with (folder / "vc.toml").open("a") as fh:
+        fh.write('\n[[t2t.delays]]\nfollower = "c02.2"\nstart_s = 1120.0\ntau_s = 1.0\n'
+                 "end_s = 1200.0\n")  # fmt: skip
+    s = _run(folder, tmp_path / "vc")
+    assert s["collisions"] == 0 and s["min_rbd_margin_m"] >= -0.01
+    assert s["ended"] == "no_vehicles", s["deadlock"]
+    assert (s["turnbacks"]["convoy_turnbacks"], s["turnbacks"]["reversed_couplings"]) == (6, 9)
+    assert len(pd.read_csv(tmp_path / "vc" / "stations.csv")) == 6 * 20
+
+
+USER_LOOP = """
+import json, sys
+import libsumo as traci
+import vc_traci
+folder, out = sys.argv[1:3]
+scenario = vc_traci.load_scenario(folder)
+traci.start(["sumo", "-c", str(scenario.sumocfg), "--time-to-teleport", "-1", "--no-warnings",
+             "--collision.action", "warn"])
+vc = vc_traci.VirtualCouplingListener(traci, scenario)
+traci.addStepListener(vc)
+removed, collisions, t = None, 0, 0.0
+while traci.simulation.getMinExpectedNumber() > 0 and t < 4000.0:
+    traci.simulationStep()
+    t = traci.simulation.getTime()
+    collisions += traci.simulation.getCollidingVehiclesNumber()
+    if removed is None and "c02.1" in vc.turnbacks.stood_behind:
+        removed = t  # the middle train, the step it begins to wait; c02.2 still runs in
+        traci.vehicle.remove("c02.1")
+left = traci.vehicle.getIDCount()
+traci.close()
+print(json.dumps({"removed": removed, "collisions": collisions, "left": left, "t": t,
+                  "turned": vc.turnbacks.convoys_turned}))
+"""
+
+
+def test_a_waiting_train_removed_by_the_users_loop_does_not_send_its_leader_out(tmp_path):
+    """The user's loop removes the middle train of a convoy of 3 the step it begins to wait
+    in the pocket, while the last train still runs in. The leader waits until that train has
+    stood and reversed, then leads out: no collision, every train leaves. (Sent out at once,
+    the reversed leader met the last train on the pocket track.)"""
+    folder = _line(tmp_path, "line", policy="convoy")
+    r = run_python_json(USER_LOOP, folder, tmp_path / "out", cwd=ROOT)
+    assert r["removed"] is not None, r
+    assert r["collisions"] == 0 and r["left"] == 0 and r["t"] < 4000.0, r
+
+
+def test_a_pocket_exactly_as_long_as_the_load_check_asks_holds_the_convoy(tmp_path):
+    """A convoy of 3 and a pocket track exactly as long as ``_check_pockets`` asks (3 x 100 m,
+    d0 + STANDING_SLACK_M apart, POCKET_END_M short of the end: 323 m; the generator's track is
+    2.75 m shorter than its ``pocket_m``). Accepted on load, so it must work: with a check of
+    d0 apart, the last train stood 24 mm short of being wholly on the track, SUMO never
+    reversed it, and the run deadlocked."""
+    from vc_traci.config import POCKET_END_M, STANDING_SLACK_M
+
+    need = 300.0 + 2 * (10.0 + STANDING_SLACK_M) + POCKET_END_M
+    folder = _line(tmp_path, "line", groups=(3,), trips=1, pocket_m=need + 2.75, policy="convoy")
+    s = _run(folder, tmp_path / "vc")
+    _assert_safe(s)
+    assert s["turnbacks"]["convoy_turnbacks"] == 1, s["turnbacks"]
+
+
 def test_a_pocket_too_short_for_the_convoy_is_a_load_error(tmp_path, capsys):
     """``turnback = "convoy"`` with a convoy of 3 (323 m standing d0 + 1 m apart, 1 m short of
     the end) and a 300 m pocket: refused on load in one line naming the convoy, the track and

@@ -104,6 +104,9 @@ class ConvoyTurnbacks:
         return f if r is not None and self.reverses_at(f, v, r) else None
 
     def _on_reversal(self, v: str) -> None:
+        """SUMO reversed ``v``: a waiting train whose stop was ended couples behind the one
+        that reversed before it (and ends the stop of the one it stood behind); the last
+        train in is released to lead out."""
         fleet, coupling = self.vc.fleet, self.vc.coupling
         if v in self.resumed:
             ahead = self.resumed.pop(v)
@@ -142,7 +145,8 @@ class ConvoyTurnbacks:
 
     def _block_followers(self) -> None:
         """A follower about to stand behind a waiting train, with a follower of its own still
-        to come: it waits (released to SUMO, at a stop just ahead)."""
+        to come: it waits (released to SUMO, at a stop d0 + BLOCK_MARGIN_M behind that
+        train)."""
         fleet, api, readings = self.vc.fleet, self.vc.api, self.vc.readings
         d0 = self.vc.scenario.controller.d0_m
         for f in list(fleet.followers):
