@@ -29,7 +29,7 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 from .. import atomic
-from ..config import Scenario, load_scenario, read_sumocfg
+from ..config import Scenario, load_scenario, read_bidi_edges, read_sumocfg
 from ..errors import ConfigError
 from .isolation import exit_with_parent, run_json_child
 
@@ -72,14 +72,12 @@ def _route_elements(scenario: Scenario):
 def _refuse_turnbacks(scenario: Scenario, files: dict, vids: list[str]) -> None:
     """The saturated demand copies a convoy's route onto a line run one way; a route that
     reverses (a turnback: an edge followed by its bidi twin) is refused, with the reason."""
-    bidi = {}
-    for _, el in ET.iterparse(files["net-file"][0]):
-        if el.tag == "edge" and el.get("bidi"):
-            bidi[el.get("id")] = el.get("bidi")
-        el.clear()
+    bidi = read_bidi_edges(files["net-file"][0])
     for vid in vids:
         route = scenario.vehicles[vid].route if vid in scenario.vehicles else ()
-        turns = [a for a, b in zip(route[:-1], route[1:], strict=True) if bidi.get(a) == b]
+        turns = [
+            a for a, b in zip(route[:-1], route[1:], strict=True) if bidi.get(a, ("",))[0] == b
+        ]
         if turns:
             raise ConfigError(
                 f"vehicle[{vid!r}]",
