@@ -15,6 +15,7 @@ import sys
 from pathlib import Path
 
 import pandas as pd
+import pytest
 from conftest import run_python_json
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -140,14 +141,23 @@ def test_dynamic_coupling_couples_again_after_every_turnback(tmp_path):
     assert t["releases"] >= 2 and t["recoupled"] == t["releases"], t
 
 
-def test_turnbacks_with_every_packet_late_or_lost(tmp_path):
+@pytest.mark.parametrize("policy", ["train", "convoy"])
+def test_turnbacks_with_every_packet_late_or_lost(tmp_path, policy):
     """Every T2T packet delayed up to 1 s and 10 % lost, through the releases and the new
-    couplings."""
-    folder = _line(tmp_path, "line", groups=(3,), trips=2, headway_s=300.0)
+    couplings (``"train"``), or through the convoy's run in, wait and reversed re-forming
+    (``"convoy"``)."""
+    folder = _line(tmp_path, "line", groups=(3,), trips=2, headway_s=300.0, policy=policy)
     s = _run(folder, tmp_path / "vc", loss=True)
     _assert_safe(s)
     t = s["turnbacks"]
-    assert (t["reversals"], t["follower_reversals"], t["releases"], t["recoupled"]) == (9, 6, 6, 6)
+    counts = (t["reversals"], t["follower_reversals"], t["releases"], t["recoupled"])
+    if policy == "train":
+        assert counts == (9, 6, 6, 6), t
+    else:
+        assert counts == (9, 6, 0, 0) and (t["convoy_turnbacks"], t["reversed_couplings"]) == (
+            3,
+            6,
+        ), t
 
 
 def test_a_follower_never_follows_into_the_pocket(tmp_path):
