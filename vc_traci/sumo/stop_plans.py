@@ -111,12 +111,12 @@ class StopPlans:
 
     def from_sumo(self, vid: str, from_m: float) -> list[PlannedStop]:
         """vid's SUMO stops at stations (``getStops``) as calls on its route."""
-        until = [
+        stops = [
             (st.stoppingPlaceID, st.duration, st.until if st.until >= 0 else NO_UNTIL)
             for st in self.vc.api.vehicle.getStops(vid)
             if st.stoppingPlaceID
         ]
-        return self.match(vid, until, from_m)
+        return self.match(vid, stops, from_m)
 
     def restore(self, vid: str, calls: list[PlannedStop]) -> None:
         """Give ``calls`` back to SUMO as stops, in order (after any it has): each at its own

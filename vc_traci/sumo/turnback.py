@@ -94,11 +94,18 @@ class ConvoyTurnbacks:
         index = self.vc.api.vehicle.getRouteIndex(v)
         return next((r for r in info["reversal_index"] if r >= index), None)
 
-    def _coupled_behind(self, v: str) -> str | None:
-        """v's follower, if it is coupled to v now and reverses where v does next."""
+    def _coupled_to(self, v: str) -> str | None:
+        """v's follower, if it is coupled to v now."""
         fleet = self.vc.fleet
         f = fleet.follower_of.get(v)
         if f is None or f not in fleet.handed_over or fleet.predecessor_of.get(f) != v:
+            return None
+        return f
+
+    def _coupled_behind(self, v: str) -> str | None:
+        """v's follower, if it is coupled to v now and reverses where v does next."""
+        f = self._coupled_to(v)
+        if f is None:
             return None
         r = self._next_reversal(v)
         return f if r is not None and self.reverses_at(f, v, r) else None
@@ -149,9 +156,13 @@ class ConvoyTurnbacks:
         train)."""
         fleet, api, readings = self.vc.fleet, self.vc.api, self.vc.readings
         d0 = self.vc.scenario.controller.d0_m
-        for f in list(fleet.followers):
-            p = fleet.predecessor_of.get(f)
-            if p not in self.stood_behind or p in self.resumed or p not in fleet.row_of:
+        # Only the followers of waiting trains (a worklist: one that starts to wait may have
+        # a follower about to stand too).
+        todo = [p for p in self.stood_behind if p not in self.resumed]
+        while todo:
+            p = todo.pop()
+            f = self._coupled_to(p)
+            if f is None or p not in fleet.row_of or f not in fleet.row_of:
                 continue
             i = fleet.row_of[f]
             edge = self.edge_of[p]
@@ -171,6 +182,7 @@ class ConvoyTurnbacks:
             except api.TraCIException as err:
                 _log.warning("%s: cannot wait on %s: %s", f, edge, err)
             self.stood_behind[f], self.edge_of[f] = p, edge
+            todo.append(f)
 
     def _check_waiting(self) -> None:
         """A waiting train whose follower will not come (released, removed) leads out what
@@ -183,8 +195,7 @@ class ConvoyTurnbacks:
         for v in list(self.stood_behind):
             if v in behind_some or v in self.resumed or not self.vc.api.vehicle.isStopped(v):
                 continue
-            f = fleet.follower_of.get(v)
-            if f is None or f not in fleet.handed_over or fleet.predecessor_of.get(f) != v:
+            if self._coupled_to(v) is None:
                 if self._others_coming_in(v):
                     continue  # a train still running in behind it: it reverses first
                 _log.warning(
