@@ -66,8 +66,8 @@ def plot_throughput(stations: pd.DataFrame, path: Path, title: str) -> Path:
         if "theory_trains_per_h" in g:
             ax.scatter(xs, g["theory_trains_per_h"], marker="_", s=120, color="black", zorder=3)
     ax.scatter([], [], marker="_", s=120, color="black", label="theory")
-    ax.set_xticks(x, order)
-    ax.set(xlabel="station", ylabel="throughput [trains/h]", title=title)
+    ax.set_xticks(x, order, rotation=90 if len(order) > 12 else 0)
+    ax.set(xlabel="station (or turnback: its pocket)", ylabel="throughput [trains/h]", title=title)
     ax.grid(axis="y", alpha=0.3)
     ax.legend(fontsize=8, ncol=2)
     return _save(fig, path)

@@ -313,15 +313,3 @@ def test_a_pocket_too_short_for_the_convoy_is_a_load_error(tmp_path, capsys):
     assert "convoys[0]" in err and "'c00.0', 'c00.1', 'c00.2'" in err, err
     assert "needs 323 m" in err and "'pE'" in err and "is 297.25 m" in err, err
     assert not out.exists() or not any(out.iterdir())
-
-
-def test_compare_refuses_a_line_that_turns_back(tmp_path, capsys):
-    """The capacity method saturates a line run one way: a route that reverses is refused in
-    one line naming the vehicle and its turnbacks, before any run, and nothing is written."""
-    from vc_traci.cli import main
-
-    out = tmp_path / "cmp"
-    assert main(["compare", "sumo_scenarios/metro_line", "--out", str(out), "--no-progress"]) == 2
-    err = capsys.readouterr().err.strip()
-    assert err.count("\n") == 0 and "vehicle['c00.0']" in err and "turns back (on pE, pW)" in err
-    assert not (out / "comparison.csv").exists()

@@ -708,6 +708,37 @@ MUTANTS = [
            'low = max(s["trains_per_h"] for s in pool)', "bottleneck = fastest station"),
     Mutant("metrics-unreliable-pool", ME, 'pool = [s for s in rated if s.get("reliable")] or rated',
            "pool = rated", "bottleneck among unreliable stations too"),
+    # Capacity of a line that turns back (tests/test_turnback_capacity.py).
+    Mutant("theory-no-legs", "vc_traci/studies/theory.py",
+           "    cuts = [i + 1 for i in range(len(edges) - 1) if net.bidi.get(edges[i]) == "
+           "edges[i + 1]]",
+           "    cuts = []", "the theory ignores the reversal: one leg runs on through the pocket",
+           tests=("tests/test_turnback_capacity.py",)),
+    Mutant("theory-reverses-at-pocket-end", "vc_traci/studies/theory.py",
+           "    return approach.length - x + ph.length_m\n",
+           "    return ph.length_m\n",
+           "SUMO's trains reverse at the pocket's end in the theory (they do once wholly in it)",
+           tests=("tests/test_turnback_capacity.py",)),
+    Mutant("theory-runs-the-whole-pocket", "vc_traci/studies/theory.py",
+           "        before.leaves_at_m = after.approach_end_m + physics.length_m",
+           "        before.leaves_at_m = before.length",
+           "a station before a pocket waits for each train to run the whole pocket",
+           tests=("tests/test_turnback_capacity.py",)),
+    Mutant("convoy-turnback-theory-no-run-out", "vc_traci/studies/theory.py",
+           "    x, t = run(out, x, None, lambda x, v, t: x[-1] - length >= out.junction_exit_m, t)",
+           "    pass", "the convoy's run out of the pocket is left out of its turnback cycle",
+           tests=("tests/test_turnback_capacity.py",)),
+    Mutant("saturated-leaders-unchecked", "vc_traci/studies/capacity.py",
+           "                    v.attrib.pop(\"insertionChecks\", None)\n            else:",
+           "                    pass\n            else:",
+           "saturated leaders keep insertionChecks=none: all inserted on top of each other",
+           tests=("tests/test_turnback_capacity.py",)),
+    Mutant("ties-not-named-by-theory", "vc_traci/studies/compare.py",
+           '    if not theory_bottleneck or theory_bottleneck.get("station") not in '
+           '(cap.get("tied") or []):',
+           "    if True:",
+           "tied rates: the turnback (first on a tie) named, not the place that binds",
+           tests=("tests/test_turnback_capacity.py",)),
 ]
 # fmt: on
 

@@ -69,24 +69,60 @@ def _route_elements(scenario: Scenario):
     return files, vehicles, shared
 
 
-def _refuse_turnbacks(scenario: Scenario, files: dict, vids: list[str]) -> None:
-    """The saturated demand copies a convoy's route onto a line run one way; a route that
-    reverses (a turnback: an edge followed by its bidi twin) is refused, with the reason."""
-    bidi = read_bidi_edges(files["net-file"][0])
-    for vid in vids:
-        route = scenario.vehicles[vid].route if vid in scenario.vehicles else ()
-        turns = [
-            a for a, b in zip(route[:-1], route[1:], strict=True) if bidi.get(a, ("",))[0] == b
-        ]
-        if turns:
-            raise ConfigError(
-                f"vehicle[{vid!r}]",
-                f"its route turns back (on {', '.join(dict.fromkeys(turns))}): the capacity "
-                "method saturates a line run one way and has no theory of turnbacks yet; "
-                "`run` measures every platform and turnback of this line (its one-way "
-                "study: sumo_scenarios/metro_line_one_way)",
-                scenario.vehicles[vid].source,
-            )
+def _one_turnback(
+    templates: list[list], routes: ET.Element, bidi: dict, stop_edges: dict[str, str]
+) -> list[str]:
+    """Cut each template's routes after their first turnback: the saturated copies run out,
+    turn back once (an edge followed by its bidi twin) and run back, leaving the network
+    before their next reversal. A line that circulates is measured over both directions and
+    that turnback; stops beyond the cut are dropped and an absolute ``until`` (a layover of
+    the timetable) is removed, as every saturated copy starts at t = 0. Returns the edges
+    each template turns back on (empty for a line run one way)."""
+    turned = []
+    for template in templates:
+        for v in template:
+            route = v.find("route")
+            source = route
+            if route is None:  # a route given by id
+                source = next(
+                    (r for r in routes.iter("route") if r.get("id") == v.get("route")), None
+                )
+            edges = source.get("edges", "").split() if source is not None else []
+            turns = [
+                i for i in range(len(edges) - 1) if bidi.get(edges[i], ("",))[0] == edges[i + 1]
+            ]
+            if not turns:
+                continue
+            if route is None:  # a route given by id: cut an own copy of it
+                route = ET.Element("route")
+                v.insert(0, route)
+                v.attrib.pop("route", None)
+            turned.append(edges[turns[0]])
+            end = turns[1] if len(turns) > 1 else len(edges)
+            route.set("edges", " ".join(edges[:end]))
+            kept = _stops_on(v, edges[:end], stop_edges)
+            for stop in v.findall("stop"):
+                if stop not in kept:
+                    v.remove(stop)
+                else:
+                    stop.attrib.pop("until", None)
+    return turned
+
+
+def _stops_on(vehicle: ET.Element, edges: list[str], stop_edges: dict[str, str]) -> list:
+    """The vehicle's stops that fall on ``edges``, matched in order as SUMO matches them:
+    each stop on the first route edge at or after the previous stop's that carries it (a
+    stop by lane gives its edge; by stopping place, the place's lane)."""
+    kept, i = [], 0
+    for stop in vehicle.findall("stop"):
+        place = stop.get("busStop") or stop.get("trainStop")
+        edge = stop_edges.get(place) if place else (stop.get("lane") or "").rpartition("_")[0]
+        while i < len(edges) and edges[i] != edge:
+            i += 1
+        if i == len(edges):
+            break
+        kept.append(stop)
+    return kept
 
 
 def write_saturated_scenario(
@@ -120,7 +156,9 @@ def write_saturated_scenario(
     files, vehicles, shared = _route_elements(scenario)
     routes_root = _routes_root(files)
     templates = origin_templates(scenario, vehicles, routes_root)
-    _refuse_turnbacks(scenario, files, [v.get("id") for t in templates for v in t])
+    turnbacks = _one_turnback(
+        templates, routes_root, read_bidi_edges(files["net-file"][0]), _stop_edges(files)
+    )
     for v in (v for t in templates for v in t):
         for stop in v.findall("stop"):
             if stop.get("duration") is None and (stop.get("until") or stop.get("ends")):
@@ -172,6 +210,8 @@ def write_saturated_scenario(
                 v.set("departPos", repr(fronts[o][k]))
                 if k:
                     v.set("insertionChecks", "none")
+                else:  # a leader waits until SUMO's checks let it in (whatever its template)
+                    v.attrib.pop("insertionChecks", None)
             else:
                 # Independent trains: each departs from the platform end once its block is free.
                 v.set("departPos", repr(fronts[o][0]))
@@ -229,15 +269,18 @@ def write_saturated_scenario(
     lines += ["[train]"] + [f"{k} = {v!r}" for k, v in scenario.train.as_dict().items()]
     for vtype, params in scenario.trains.items():
         lines += [f'[trains."{vtype}"]'] + [f"{k} = {v!r}" for k, v in params.as_dict().items()]
-    if mode == "virtual_coupling" and scenario.coupling.mode == "dynamic":
-        cp = scenario.coupling
+    cp = scenario.coupling
+    if mode == "virtual_coupling" and cp.mode == "dynamic":
         lines += [
             "[coupling]",
             f'mode = "{cp.mode}"',
             f"min_common_m = {cp.min_common_m!r}",
             f"range_m = {cp.range_m!r}",
             f"check_every_s = {cp.check_every_s!r}",
+            f'turnback = "{cp.turnback}"',
         ]
+    elif mode == "virtual_coupling" and turnbacks:
+        lines += ["[coupling]", f'turnback = "{cp.turnback}"']
     lines += [
         "[convoys]",
         "explicit = ["
@@ -400,6 +443,16 @@ def _lead_depart_pos(leader: ET.Element, files: dict) -> float:
             where,
         )
     return max(0.0, length + pos)
+
+
+def _stop_edges(files: dict) -> dict[str, str]:
+    """Stopping place id -> the edge of its lane, from the additional files."""
+    out = {}
+    for p in files["additional-files"]:
+        for e in ET.parse(p).getroot():
+            if e.tag in ("trainStop", "busStop") and e.get("lane"):
+                out[e.get("id")] = e.get("lane").rpartition("_")[0]
+    return out
 
 
 def _routes_root(files: dict) -> ET.Element:

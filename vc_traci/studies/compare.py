@@ -45,6 +45,7 @@ COMPARISON_COLUMNS = [
     "platforms",
     "mode",
     "bottleneck_station",
+    "bottleneck_kind",
     "trains_per_h",
     "convoys_per_h",
     "theory_trains_per_h",
@@ -54,6 +55,7 @@ COMPARISON_COLUMNS = [
     "window_s",
     "convoy_size",
     "theory_bottleneck_station",
+    "theory_bottleneck_kind",
     "theory_binding",
     "n_convoys",
     "attempts",
@@ -102,6 +104,8 @@ def measure(run_dir: Path, mode: str, min_passes: int, warmup_s: float | None = 
 
     from analysis import metrics
 
+    from ..outputs import read_table
+
     summary = json.loads((run_dir / "summary.json").read_text())
     passes = read_passes(run_dir)
     convoy_of = (
@@ -123,7 +127,53 @@ def measure(run_dir: Path, mode: str, min_passes: int, warmup_s: float | None = 
     )
     for st in stations:
         st["position_m"] = positions.get(st["station"])
-    return stations, metrics.line_capacity(stations), warm, summary
+    turnbacks = []
+    if (summary.get("turnbacks") or {}).get("reversals"):
+        # Each reversal a pass of its pocket, in the same window as the stations.
+        reversals = read_table(run_dir, "turnbacks", partial=False)
+        turnbacks = metrics.station_summary(
+            reversals.rename(columns={"turnback": "station"}),
+            convoy_of,
+            list(dict.fromkeys(reversals["turnback"])),
+            warmup_s=warm,
+            min_passes=min_passes,
+        )
+        for tb in turnbacks:
+            tb["turnback"] = tb["station"]
+    cap = metrics.line_capacity(stations, [dict(tb) for tb in turnbacks])
+    places = [dict(st, kind="station") for st in stations]
+    if turnbacks:
+        # Route order: a turnback before the first station whose first pass comes after its
+        # first reversal (a saturated copy turns back once).
+        first = passes.groupby("station")["time"].min().to_dict()
+        for tb in turnbacks:
+            at = float(reversals.loc[reversals["turnback"] == tb["turnback"], "time"].min())
+            k = next(
+                (i for i, p in enumerate(places) if first.get(p["station"], -1.0) > at),
+                len(places),
+            )
+            places.insert(k, dict(tb, kind="turnback"))
+    return places, cap, warm, summary
+
+
+def name_tied_bottleneck(cap: dict, places: list[dict], theory_bottleneck: dict | None) -> dict:
+    """The line capacity with its bottleneck named by the theory where the simulated rates
+    tie: in saturation every place after the bottleneck runs at its rate, and every place
+    before it once the queue has reached it, so the rates alone cannot tell which of the
+    tied places binds. Among them, the one the theory names (when it is one of them)."""
+    if not theory_bottleneck or theory_bottleneck.get("station") not in (cap.get("tied") or []):
+        return cap
+    place = next(p for p in places if p["station"] == theory_bottleneck["station"])
+    return {
+        **cap,
+        "bottleneck_station": place["station"],
+        "bottleneck_kind": place["kind"],
+        "trains_per_h": place["trains_per_h"],
+        "convoys_per_h": place["convoys_per_h"],
+        "passes": place["passes"],
+        "window_s": place["window_s"],
+        "reliable": bool(place.get("reliable")),
+    }
 
 
 def read_passes(run_dir: Path):
@@ -227,11 +277,13 @@ def run_job(
         table = table[table["station"].isin(trunk)]
         note = f"trunk {'/'.join(trunk)}; theory of one route (merge conflicts not modelled)"
     th = theory.bottleneck(table)
+    cap = name_tied_bottleneck(cap, stations, th)
     sim = cap["trains_per_h"]
     row = {
         "platforms": job.platforms,
         "mode": job.mode,
         "bottleneck_station": cap["bottleneck_station"],
+        "bottleneck_kind": cap["bottleneck_kind"],
         "trains_per_h": sim,
         "convoys_per_h": cap["convoys_per_h"],
         "theory_trains_per_h": th["trains_per_h"],
@@ -241,6 +293,7 @@ def run_job(
         "window_s": cap["window_s"],
         "convoy_size": job.convoy_size,
         "theory_bottleneck_station": th["station"],
+        "theory_bottleneck_kind": th["kind"],
         "theory_binding": th["binding"],
         "n_convoys": n,
         "attempts": attempt,

@@ -84,6 +84,7 @@ GRID_RANGES = {
 }
 METRICS = [
     "bottleneck_station",
+    "bottleneck_kind",
     "trains_per_h",
     "convoys_per_h",
     "passes",
@@ -308,7 +309,7 @@ def run_point(scenario_path: str, point: dict, work_dir: str) -> dict:
     from ..config import load_scenario
     from . import theory
     from .capacity import run_mode
-    from .compare import measure
+    from .compare import measure, name_tied_bottleneck
 
     folder = point_scenario(load_scenario(scenario_path), point, Path(work_dir) / "scenario")
     out = Path(work_dir) / "out"
@@ -316,14 +317,16 @@ def run_point(scenario_path: str, point: dict, work_dir: str) -> dict:
     stations, cap, warm, s = measure(
         out, point["mode"], int(point.get("min_passes", 10)), point.get("warmup_s")
     )
-    b = next((st for st in stations if st["station"] == cap["bottleneck_station"]), {})
     th = None
     if point.get("theory", True):
         signalling = point.get("signalling", "fixed_block")
         th = theory.bottleneck(theory.station_headways(folder, point["mode"], signalling))
+    cap = name_tied_bottleneck(cap, stations, th)
+    b = next((st for st in stations if st["station"] == cap["bottleneck_station"]), {})
     sim = cap["trains_per_h"]
     return {
         "bottleneck_station": cap["bottleneck_station"],
+        "bottleneck_kind": cap["bottleneck_kind"],
         "trains_per_h": sim,
         "convoys_per_h": cap["convoys_per_h"],
         "passes": cap["passes"],

@@ -242,6 +242,17 @@ class Line:
     station_policy: str = "convoy"
     convoy_size: int = 1
     followers: dict = field(default_factory=dict)  # VC follower parameters (SB, EB, ...)
+    # A leg after a turnback (the route reversed on a pocket): no insertion; the trains come
+    # out of the pocket, the front of the first one at ``reversed_front_m`` (route coordinate
+    # of this leg, from the start of the pocket's reversed edge).
+    reversed_front_m: float | None = None
+    turnback_policy: str = "train"  # coupling.turnback of the scenario
+    turnback: str = ""  # the pocket's edge (the leg before ends on it)
+    # Where a train leaves this leg's station sections [m]: the end, or, on a leg that ends
+    # in a pocket, where the train is wholly in it (the pocket's own cycle is the turnback's).
+    leaves_at_m: float = math.inf
+    approach_end_m: float = math.nan  # end of the edge before the pocket, previous leg [m]
+    junction_exit_m: float = math.nan  # start of the edge after the reversed pocket edge [m]
 
     def limit_over(self, rear: float, front: float) -> float:
         """Lowest limit over [rear, front] (the whole train)."""
@@ -270,6 +281,7 @@ class _Net:
     node_type: dict  # junction id -> type
     via: dict  # (from edge, to edge) -> first internal lane
     via_of_lane: dict  # internal lane -> the next internal lane (if chained)
+    bidi: dict = field(default_factory=dict)  # edge id -> its bidi twin
 
 
 def _read_net(path: Path) -> _Net:
@@ -292,11 +304,21 @@ def _read_net(path: Path) -> _Net:
                 via_of_lane[f"{c.get('from')}_{c.get('fromLane')}"] = c.get("via")
         elif c.get("via"):
             via.setdefault((c.get("from"), c.get("to")), c.get("via"))
-    return _Net(lanes, to_node, node_type, via, via_of_lane)
+    bidi = {e.get("id"): e.get("bidi") for e in root.iter("edge") if e.get("bidi")}
+    return _Net(lanes, to_node, node_type, via, via_of_lane, bidi)
 
 
 def read_line(folder: str | Path) -> Line:
-    """Read route, platforms, signals, limits, dwell and the vType from a scenario folder."""
+    """Read route, platforms, signals, limits, dwell and the vType from a scenario folder
+    (the route's first leg: up to its first turnback, :func:`read_legs`)."""
+    return read_legs(folder)[0]
+
+
+def read_legs(folder: str | Path) -> list[Line]:
+    """The legs of the first vehicle's route, split where it turns back (an edge followed by
+    its bidi twin): one :class:`Line` each, in its own route coordinates. A leg after a
+    turnback starts on the pocket's reversed edge, with the trains that come out of it
+    (``reversed_front_m``); its stations are those after the reversal."""
     from ..config import load_scenario
 
     folder = Path(folder)
@@ -324,7 +346,102 @@ def read_line(folder: str | Path) -> Line:
         inner = first.find("route")
         edges = inner.get("edges").split()
     physics = RailPhysics.from_vtype(vtypes[first.get("type")])
+    cuts = [i + 1 for i in range(len(edges) - 1) if net.bidi.get(edges[i]) == edges[i + 1]]
+    bounds = list(zip([0] + cuts, cuts + [len(edges)], strict=True))
+    platforms = {}
+    for p in add_files:
+        root = ET.parse(p).getroot()
+        for tag in ("trainStop", "busStop"):
+            for st in root.iter(tag):
+                platforms[st.get("id")] = st
+    calls = [
+        (stop.get("busStop") or stop.get("trainStop"), float(stop.get("duration", 0.0)))
+        for stop in first.iter("stop")
+    ]
+    size = max((len(c) for c in scenario.convoys), default=1)
+    tp = scenario.train_for(first.get("type"))
+    legs, call, prev_leg = [], 0, {}
+    for j, (lo, hi) in enumerate(bounds):
+        leg = _leg(net, edges[lo:hi], platforms)
+        stations = []
+        # the calls in route order on this leg (SUMO: each at or beyond the previous one)
+        while call < len(calls) and calls[call][0] in leg["stops"]:
+            sid, dwell = calls[call]
+            a, b = leg["stops"][sid]
+            if not stations or b >= stations[-1].end:
+                stations.append(Station(sid, a, b, dwell))
+            call += 1
+        approach_end = math.nan
+        if j == 0:
+            dep = first.get("departPos", "0")
+            depart_pos = leg["starts"][edges[0]] + float(dep)
+            reversed_front = None
+        else:
+            depart_pos = math.nan
+            before = edges[lo - 2] if lo >= 2 else edges[lo - 1]
+            approach_end = prev_leg["starts"][before] + net.lanes[f"{before}_0"][0]
+            if before == edges[lo - 1]:  # the route starts on the pocket
+                approach_end = 0.0
+            reversed_front = _reversed_front_m(legs[-1], approach_end)
+        legs.append(
+            Line(
+                length=leg["length"],
+                signals=leg["signals"],
+                signal_ids=leg["signal_ids"],
+                limits=leg["limits"],
+                stations=stations,
+                depart_pos=depart_pos,
+                step_s=scenario.step_length_s,
+                physics=physics,
+                station_policy=scenario.station_policy,
+                convoy_size=size,
+                followers={"params": tp, "controller": scenario.controller},
+                reversed_front_m=reversed_front,
+                turnback_policy=scenario.coupling.turnback,
+                turnback=edges[lo - 1] if j else "",
+                approach_end_m=approach_end if j else math.nan,
+                junction_exit_m=(
+                    leg["starts"][edges[lo + 1]] if j and lo + 1 < hi else leg["length"]
+                ),
+            )
+        )
+        prev_leg = leg
+    for before, after in zip(legs[:-1], legs[1:], strict=True):
+        before.leaves_at_m = after.approach_end_m + physics.length_m
+    for leg in legs:
+        leg.leaves_at_m = min(leg.leaves_at_m, leg.length)
+    return legs
 
+
+def _reversed_front_m(approach: Line, approach_end_m: float) -> float:
+    """Front [m from the reversed edge's start] of the first train out of a pocket.
+
+    A train SUMO drives brakes as hard as it can (``minNextSpeed``) once its rear has left
+    the approach edge (seen in SUMO 1.28: it halts 137.9 m into a 447 m pocket entered at
+    11.11 m/s by a 100 m train) and reverses when halted; its new front is its old rear."""
+    ph, dt = approach.physics, approach.step_s
+    x = ph.length_m + approach_end_m  # the rear leaves the approach edge
+    v = approach.limit_over(x - ph.length_m, x)
+    while v > HALTING_MPS:
+        v = ph.min_next_speed(v, dt)
+        x += v * dt
+    return approach.length - x + ph.length_m
+
+
+def _convoy_front_m(physics: RailPhysics, size: int, d0_m: float) -> float:
+    """Front [m from the reversed edge's start] of the first train out of a pocket under
+    ``coupling.turnback = "convoy"`` (:mod:`vc_traci.sumo.turnback`): the leader stood
+    ``POCKET_END_M`` short of the end, each follower d0 + ``BLOCK_MARGIN_M`` behind the train
+    ahead, and the last train in comes out first."""
+    from ..config import POCKET_END_M
+    from ..sumo.turnback import BLOCK_MARGIN_M
+
+    gap = d0_m + BLOCK_MARGIN_M
+    return POCKET_END_M + physics.length_m + (size - 1) * (physics.length_m + gap)
+
+
+def _leg(net: _Net, edges: list[str], platforms: dict) -> dict:
+    """Route coordinates of one leg: edge starts, limits, signals, platforms on it."""
     starts: dict[str, float] = {}
     limits: list[tuple[float, float, float]] = []
     signals: list[float] = []
@@ -354,46 +471,23 @@ def read_line(folder: str | Path) -> Line:
             merged[-1] = (merged[-1][0], b, lim)
         else:
             merged.append((a, b, lim))
-    limits = merged
     stops = {}
-    for p in add_files:
-        root = ET.parse(p).getroot()
-        for tag in ("trainStop", "busStop"):
-            for st in root.iter(tag):
-                lane = st.get("lane")
-                eid = lane.rsplit("_", 1)[0]
-                if eid in starts:
-                    stops[st.get("id")] = (
-                        starts[eid] + _lane_pos(st.get("startPos"), 0.0, net.lanes[lane][0]),
-                        starts[eid] + _lane_pos(st.get("endPos"), None, net.lanes[lane][0]),
-                    )
-    dwell = {}
-    for stop in first.iter("stop"):
-        sid = stop.get("busStop") or stop.get("trainStop")
-        if sid in stops:
-            dwell[sid] = float(stop.get("duration", 0.0))
-    stations = sorted(
-        (Station(sid, a, b, dwell.get(sid, 0.0)) for sid, (a, b) in stops.items() if sid in dwell),
-        key=lambda st: st.end,
-    )
-    dep = first.get("departPos", "0")
-    depart_edge = edges[0]
-    depart_pos = starts[depart_edge] + float(dep)
-    size = max((len(c) for c in scenario.convoys), default=1)
-    tp = scenario.train_for(first.get("type"))
-    return Line(
-        length=s,
-        signals=signals,
-        signal_ids=signal_ids,
-        limits=limits,
-        stations=stations,
-        depart_pos=depart_pos,
-        step_s=scenario.step_length_s,
-        physics=physics,
-        station_policy=scenario.station_policy,
-        convoy_size=size,
-        followers={"params": tp, "controller": scenario.controller},
-    )
+    for sid, st in platforms.items():
+        lane = st.get("lane") or ""
+        eid = lane.rsplit("_", 1)[0]
+        if eid in starts:
+            stops[sid] = (
+                starts[eid] + _lane_pos(st.get("startPos"), 0.0, net.lanes[lane][0]),
+                starts[eid] + _lane_pos(st.get("endPos"), None, net.lanes[lane][0]),
+            )
+    return {
+        "starts": starts,
+        "limits": merged,
+        "signals": signals,
+        "signal_ids": signal_ids,
+        "length": s,
+        "stops": stops,
+    }
 
 
 def _lane_pos(text: str | None, default: float | None, lane_length: float) -> float:
@@ -509,9 +603,10 @@ def _simulate_station(
                         if seen > ph.brake_gap(v, dt) + 1000.0:
                             break
                         nb = k + 1  # block after the signal: (sig[k], sig[k+1]]
-                        upper = sig[nb] if nb < len(sig) else line.length
+                        upper = sig[nb] if nb < len(sig) else line.leaves_at_m
                         occupied = any(
-                            s_pos < o.x <= line.length and o.x - length < upper for o in trains[:i]
+                            s_pos < o.x <= line.leaves_at_m and o.x - length < upper
+                            for o in trains[:i]
                         )
                         if occupied:
                             if seen - 0.0 >= ph.brake_gap(v, dt):
@@ -574,6 +669,10 @@ def _section(line: Line, st: Station, moving: bool) -> tuple[int, bool, float, f
         entry = max(st.start - 1500.0, 0.0)
     else:
         entry = sig[max(home - 2, 0)] - STOPLINE_GAP_M if home >= 0 else 0.0
+    if line.reversed_front_m is not None:
+        # After a turnback the trains come out of the pocket: no train stands further back
+        # than the reversed front.
+        entry = max(entry, line.reversed_front_m)
     first_sig = sig[int(np.searchsorted(sig, entry, side="left"))] if len(sig) else math.inf
     return home, origin, entry, first_sig
 
@@ -650,6 +749,15 @@ def _simulate_vc(
     line_x = st.end + PASS_BEYOND_M
     sig = np.array(line.signals)
     home, origin, entry, first_sig = _section(line, st, moving)
+    gap0 = d0
+    if line.reversed_front_m is not None and line.turnback_policy == "convoy" and size > 1:
+        # A convoy that turned back as one leaves from where it reversed, standing as it
+        # stood to reverse (it waits in the pocket until the way ahead is clear).
+        from ..sumo.turnback import BLOCK_MARGIN_M
+
+        gap0 = d0 + BLOCK_MARGIN_M
+        entry = _convoy_front_m(ph, size, d0)
+        first_sig = sig[int(np.searchsorted(sig, entry, side="left"))] if len(sig) else math.inf
     m = size - 1
     nf = n_convoys * m
     fparams = train.TrainArrays.stack([tp] * nf)
@@ -688,7 +796,7 @@ def _simulate_vc(
             if ok:
                 inserted[c_new] = True
                 for k in range(size):
-                    x[c_new * size + k] = entry - k * (length + d0)
+                    x[c_new * size + k] = entry - k * (length + gap0)
                     v[c_new * size + k] = 0.0
                 leaders[c_new] = _Train(x=entry, stop_at=entry if origin else st.end)
         vn = v.copy()
@@ -724,8 +832,9 @@ def _simulate_vc(
                         seen = sig[k] - tr.x
                         if seen > ph.brake_gap(tr.v, dt) + 1000.0:
                             break
-                        upper = sig[k + 1] if k + 1 < len(sig) else line.length
-                        if np.any((fronts > sig[k]) & (fronts <= line.length) & (rears < upper)):
+                        upper = sig[k + 1] if k + 1 < len(sig) else line.leaves_at_m
+                        inside = (fronts > sig[k]) & (fronts <= line.leaves_at_m)
+                        if np.any(inside & (rears < upper)):
                             if seen >= ph.brake_gap(tr.v, dt):
                                 w = min(w, ph.stop_speed(seen - STOPLINE_GAP_M, tr.v, dt))
                             break
@@ -787,6 +896,118 @@ def _simulate_vc(
     return [list(passed[c * size : (c + 1) * size]) for c in range(n_convoys)]
 
 
+# ---------------------------------------------------------------------------------------------
+# Turnbacks: a route that reverses on a pocket
+# ---------------------------------------------------------------------------------------------
+def _leader_speed(line: Line, x: float, v: float, stop_at: float | None = None) -> float:
+    """SUMO's Rail model on ``line`` without other trains: traction, the limit over the
+    train, lower limits ahead, and a stop at ``stop_at``."""
+    ph, dt = line.physics, line.step_s
+    w = min(ph.max_next_speed(v, dt), line.limit_over(x - ph.length_m, x))
+    for lo, _, lim in line.limits:
+        if lo > x and lim < w:
+            if lo - x > 2000:
+                break
+            w = min(w, ph.free_speed(lo - x, lim, dt))
+    if stop_at is not None:
+        w = min(w, ph.stop_speed(stop_at - x, v, dt))
+    return max(w, ph.min_next_speed(v, dt))
+
+
+def independent_turnback_cycle(into: Line, out: Line) -> tuple[float, str]:
+    """Shortest interval [s] between trains turning back on their own (SUMO drives them).
+
+    A train stands at the pocket's entry signal (1 m before it) until the one before it has
+    left the pocket. It runs in, brakes as hard as it can once its rear has left the approach
+    edge, halts and reverses in the next step (SUMO 1.28, :func:`_reversed_front_m`), then
+    runs out; the pocket is free when its rear has passed the junction (the start of the
+    edge after the pocket), and the next train sees that one step later (signals are set at
+    the start of a step). The way beyond the junction is taken as clear: a station or block
+    beyond it that holds trains longer is its own row of the table."""
+    ph, dt = into.physics, into.step_s
+    x, v, t = out.approach_end_m - STOPLINE_GAP_M, 0.0, 0.0
+    while v > HALTING_MPS or t == 0.0:
+        if x - ph.length_m >= out.approach_end_m:
+            v = ph.min_next_speed(v, dt)
+        else:
+            v = _leader_speed(into, x, v)
+        x += v * dt
+        t += dt
+        if t > 3600.0:
+            return math.nan, "never halts in the pocket"
+    t += dt  # the reversal
+    halt = x
+    x, v = into.length - x + ph.length_m, 0.0
+    while x - ph.length_m < out.junction_exit_m:
+        v = _leader_speed(out, x, v)
+        x += v * dt
+        t += dt
+    return t + dt, (
+        f"run into {out.turnback} (halts {halt - out.approach_end_m:.1f} m in), reverse, "
+        "run out until the rear clears the junction"
+    )
+
+
+def convoy_turnback_cycle(into: Line, out: Line, size: int) -> tuple[float, str]:
+    """Shortest interval [s] between convoys of ``size`` turning back as one
+    (``coupling.turnback = "convoy"``, :mod:`vc_traci.sumo.turnback`).
+
+    The convoy stands at the pocket's entry signal, its followers d0 apart, until the previous
+    convoy has left the pocket. The leader (SUMO) runs in to a stop ``POCKET_END_M`` short of
+    the pocket's end; the followers (:class:`FollowerStep`, the scenario's controller) close
+    up behind it. When the last train halts the trains reverse last in, first out, one a step
+    (as measured); the last train in leads out (SUMO), the others follow it under the
+    controller, and the pocket is free when the old leader's rear has passed the junction."""
+    from ..config import POCKET_END_M
+    from ..control import train
+    from ..control.channel import T2TChannel
+    from ..control.controller import FollowerController
+    from ..control.follower_step import FollowerStep
+
+    ph, dt = into.physics, into.step_s
+    tp, cparams = into.followers["params"], into.followers["controller"]
+    length, d0 = ph.length_m, cparams.d0_m
+    nf = size - 1
+
+    def stepper():
+        fparams = train.TrainArrays.stack([tp] * nf)
+        ctl = FollowerController(cparams, fparams, [length] * nf, [tp.emergency_brake] * nf)
+        return FollowerStep(ctl, T2TChannel(nf, dt))
+
+    def run(line, x, stop_at, done, t):
+        v, a = np.zeros(size), np.zeros(size)
+        fstep = stepper()
+        while not done(x, v, t):
+            vn = v.copy()
+            vn[0] = _leader_speed(line, x[0], v[0], stop_at)
+            limit = np.array([line.limit_over(x[k] - length, x[k]) for k in range(1, size)])
+            res = fstep.step(t, x[1:], v[1:], x[:-1], v[:-1], a[:-1], speed_limit_mps=limit)
+            vn[1:] = res.speed_next_mps
+            a, v = (vn - v) / dt, vn
+            x = x + v * dt
+            t += dt
+            if t > 7200.0:
+                return x, math.nan
+        return x, t
+
+    pocket_end = into.length - POCKET_END_M
+    x = np.array([out.approach_end_m - STOPLINE_GAP_M - k * (length + d0) for k in range(size)])
+
+    def standing(x, v, t):
+        return abs(pocket_end - x[0]) < POSITION_EPS and (v < HALTING_MPS).all()
+
+    x, t = run(into, x, pocket_end, standing, 0.0)
+    if t != t:
+        return math.nan, "the convoy never stands in the pocket"
+    t += size * dt  # the reversals, last in first, one a step
+    x = (into.length - x + length)[::-1]  # the last train in leads
+    x, t = run(out, x, None, lambda x, v, t: x[-1] - length >= out.junction_exit_m, t)
+    return t + dt, (
+        f"{size} trains run into {out.turnback} as one, stand, reverse last in first out and "
+        "run out until the last rear clears the junction"
+    )
+
+
 def _origin(line: Line, st: Station) -> bool:
     return st.start <= line.depart_pos <= st.end + POSITION_EPS
 
@@ -810,7 +1031,38 @@ def station_headways(folder: str | Path, mode: str, signalling: str = "fixed_blo
         raise ValueError(f"mode must be one of {MODES}, got {mode!r}")
     if signalling not in ("fixed_block", "moving_block"):
         raise ValueError(f"signalling must be fixed_block or moving_block, got {signalling!r}")
-    line = read_line(folder)
+    rows = []
+    legs = read_legs(folder)
+    for j, line in enumerate(legs):
+        if j:
+            rows.append(_turnback_row(legs[j - 1], line, mode))
+        rows += _station_rows(line, mode, signalling, stations)
+    return pd.DataFrame(rows)
+
+
+def _turnback_row(into: Line, out: Line, mode: str) -> dict:
+    """The table row of a turnback: its own cycle with the way beyond it clear."""
+    n = out.convoy_size if mode == "virtual_coupling" else 1
+    if n > 1 and out.turnback_policy == "convoy":
+        cycle, binding = convoy_turnback_cycle(into, out, n)
+    elif n > 1:
+        cycle, binding = math.nan, 'coupling.turnback = "train": not modelled'
+    else:
+        cycle, binding = independent_turnback_cycle(into, out)
+    return {
+        "station": out.turnback,
+        "kind": "turnback",
+        "position_m": round(into.length, 3),
+        "cycle_s": round(cycle, 3),
+        "trains_per_cycle": n,
+        "trains_per_h": round(n * 3600.0 / cycle, 3),
+        "convoys_per_h": round(3600.0 / cycle, 3),
+        "within_convoy_s": math.nan,
+        "binding": binding,
+    }
+
+
+def _station_rows(line: Line, mode: str, signalling: str, stations=None) -> list[dict]:
     rows = []
     for st in line.stations:
         if stations is not None and st.id not in stations:
@@ -843,6 +1095,7 @@ def station_headways(folder: str | Path, mode: str, signalling: str = "fixed_blo
         rows.append(
             {
                 "station": st.id,
+                "kind": "station",
                 "position_m": round(st.end, 3),
                 "cycle_s": round(cycle, 3),
                 "trains_per_cycle": n,
@@ -852,14 +1105,16 @@ def station_headways(folder: str | Path, mode: str, signalling: str = "fixed_blo
                 "binding": binding,
             }
         )
-    return pd.DataFrame(rows)
+    return rows
 
 
 def bottleneck(table) -> dict:
-    """The station with the fewest trains per hour: the line's capacity in saturation."""
+    """The place (station or turnback) with the fewest trains per hour: the line's capacity
+    in saturation."""
     row = table.loc[table["trains_per_h"].idxmin()]
     return {
         "station": row["station"],
+        "kind": row.get("kind", "station"),
         "trains_per_h": float(row["trains_per_h"]),
         "convoys_per_h": float(row["convoys_per_h"]),
         "cycle_s": float(row["cycle_s"]),
