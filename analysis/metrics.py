@@ -229,6 +229,33 @@ def station_summary(
     return out
 
 
+def planned_rate_per_h(departures_s) -> float | None:
+    """The timetable's rate [trains/h]: the trains that depart before the last departure time,
+    over the span of the departure times (a group departing together counts its trains);
+    None for fewer than two departure times."""
+    t = np.asarray([d for d in departures_s if d is not None and d == d], dtype=float)
+    if len(t) == 0:
+        return None
+    t = np.round(t, 3)
+    first, last = float(t.min()), float(t.max())
+    if last <= first:
+        return None
+    return 3600.0 * float((t < last).sum()) / (last - first)
+
+
+def series_name(mode: str, signalling: str) -> str:
+    """A capacity run's name in tables and figures: ``fixed_block``, ``moving_block``, or
+    ``virtual_coupling`` over fixed block (its name of old, so earlier comparisons read the
+    same) and ``virtual_coupling_over_moving_block``."""
+    if (
+        mode != "virtual_coupling"
+        or signalling in ("fixed_block", None, "")
+        or signalling != signalling
+    ):
+        return mode
+    return f"virtual_coupling_over_{signalling}"
+
+
 def line_capacity(stations: list[dict], turnbacks: list[dict] | None = None) -> dict:
     """The bottleneck: the place with the lowest trains_per_h among the reliable ones (all
     places with a rate when none is reliable; then ``reliable`` is false), over the stations

@@ -18,7 +18,7 @@ import numpy as np  # noqa: E402
 from vc_traci import atomic  # noqa: E402
 from vc_traci.outputs import find_table, read_table  # noqa: E402
 
-MAX_LEGEND = 24  # convoys named in a legend; more get one entry per colour cycle
+MAX_LEGEND = 12  # convoys named in a legend; more are named on the chart, at their start
 
 
 def _save(fig, path: Path) -> Path:
@@ -57,9 +57,17 @@ def _convoy_of(summary: dict) -> dict[str, str]:
     return {t: name for name, trains in summary.get("convoys", {}).items() for t in trains}
 
 
+def _group_of(train: str, convoy_of: dict[str, str]) -> str:
+    """A train's convoy; without one in summary.json (a partial run, or SUMO's own trains),
+    its id before the last "." (``c03.1`` -> ``c03``), as vc_traci names convoys."""
+    return convoy_of.get(train) or train.rpartition(".")[0] or train
+
+
 def _colours(n: int):
-    """n distinct colours: tab20 (10 hues in two shades), then tab20b/tab20c."""
-    base = [*plt.cm.tab20.colors, *plt.cm.tab20b.colors, *plt.cm.tab20c.colors]
+    """n distinct colours: tab20's 10 dark shades, its 10 light ones, then tab20b/tab20c (so
+    that neighbouring convoys never get two shades of one hue)."""
+    tab20 = plt.cm.tab20.colors
+    base = [*tab20[0::2], *tab20[1::2], *plt.cm.tab20b.colors, *plt.cm.tab20c.colors]
     return [base[i % len(base)] for i in range(n)]
 
 
@@ -90,16 +98,31 @@ def plot_train_graph(
             y, ylabel = traj["x"], "x on the network (chainage) [km]"
             stations = [(sid, places[sid]) for sid, _ in stations if sid in places]
     convoy_of = _convoy_of(summary)
-    traj["convoy"] = [convoy_of.get(t, t) for t in traj["train"]]
+    traj["convoy"] = [_group_of(t, convoy_of) for t in traj["train"]]
     convoys = list(dict.fromkeys(traj["convoy"]))
     colour = dict(zip(convoys, _colours(len(convoys)), strict=True))
     fig, ax = plt.subplots(figsize=(11, 6.5))
+    # Few convoys: a legend; many: each named on the chart where its first train starts.
+    in_legend = len(convoys) <= MAX_LEGEND
     labelled = set()
     for (convoy, _), g in traj.groupby(["convoy", "train"], sort=False):
         label = None
-        if convoy not in labelled and len(labelled) < MAX_LEGEND:
-            label = convoy
+        if convoy not in labelled:
             labelled.add(convoy)
+            if in_legend:
+                label = convoy
+            else:
+                ax.annotate(
+                    convoy,
+                    (g["time"].iloc[0] / 60.0, y[g.index[0]] / 1000.0),
+                    fontsize=6,
+                    color=colour[convoy],
+                    rotation=90,
+                    va="top",
+                    ha="center",
+                    xytext=(0, -3),
+                    textcoords="offset points",
+                )
         ax.plot(g["time"] / 60.0, y[g.index] / 1000.0, lw=0.7, color=colour[convoy], label=label)
     if reverses and "x" in traj:
         turns = find_table(run_dir, "turnbacks", partial=False)
@@ -130,21 +153,22 @@ def plot_train_graph(
         )
     ax.set(xlabel="time [min]", ylabel=ylabel, title=f"Train graph {title}{partial}".strip())
     ax.grid(alpha=0.2)
-    more = len(convoys) - len(labelled)
-    ax.legend(
-        title="convoy" + (f" (+{more} more)" if more > 0 else ""),
-        fontsize=7,
-        ncol=2 if len(labelled) > 12 else 1,
-        loc="upper left",
-        bbox_to_anchor=(1.01, 1.0),
+    # A group of SUMO's own trains (--no-vc, compare's block modes) is a timetable group.
+    what = "convoy" if summary.get("mode", "virtual_coupling") == "virtual_coupling" else "group"
+    title_text = (
+        what if in_legend else f"{len(convoys)} {what}s, one colour each\n(named at their start)"
     )
+    if in_legend or reverses:
+        ax.legend(title=title_text, fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    else:
+        ax.text(1.01, 1.0, title_text, transform=ax.transAxes, fontsize=8, va="top")
     return _save(fig, path or run_dir / "train_graph.png")
 
 
 def plot_rbd_margin(run_dir: Path, path: Path | None = None) -> Path | None:
     """Every follower's true RBD margin d - d* (4)-(6) over time [m], symmetric-log scale so
     that metres and centimetres both show; below 0 is a violation."""
-    traj, partial = _read_trajectory(run_dir, ["time", "train", "gap", "safe_gap"])
+    traj, partial = _read_trajectory(run_dir, ["time", "train", "gap", "safe_gap", "delayed"])
     if traj is None:
         return None
     traj = traj.dropna(subset=["gap", "safe_gap"])
@@ -160,9 +184,24 @@ def plot_rbd_margin(run_dir: Path, path: Path | None = None) -> Path | None:
         t, m = g["time"].to_numpy() / 60.0, g["margin"].to_numpy()
         cut = np.flatnonzero(np.diff(t) * 60.0 > 1.5 * sample_s) + 1
         ax.plot(np.insert(t, cut, np.nan), np.insert(m, cut, np.nan), lw=0.5, alpha=0.7)
+    # Delay episodes: the samples at which some follower's T2T data was late (9), shaded.
+    late = np.unique(traj.loc[traj["delayed"].astype(bool), "time"].to_numpy()) / 60.0
+    if len(late):
+        cut = np.flatnonzero(np.diff(late) * 60.0 > 1.5 * sample_s) + 1
+        for k, span in enumerate(np.split(late, cut)):
+            ax.axvspan(
+                span[0] - sample_s / 120.0,
+                span[-1] + sample_s / 120.0,
+                color="orange",
+                alpha=0.25,
+                lw=0,
+                label="T2T data late (a delay episode)" if k == 0 else None,
+            )
     worst = float(traj["margin"].min())
     ax.axhline(0.0, color="crimson", lw=1.0, label="RBD (5): margin 0")
     ax.set_yscale("symlog", linthresh=0.1)
+    top = float(traj["margin"].max())
+    ax.set_ylim(top=max(1.0, top) * 2.0)  # the largest margin shows, not clipped
     ax.set(
         xlabel="time [min]",
         ylabel="gap - safe gap [m]",
@@ -203,6 +242,10 @@ def plot_station_throughput(
                 edgecolor=bars.patches[0].get_facecolor() if bars.patches else f"C{k}",
                 label=f"{label}, too few passes",
             )
+    planned = summary.get("planned_trains_per_h")
+    if planned:
+        ax.axhline(planned, color="k", linestyle="--", linewidth=1)
+        ax.plot([], [], "k--", linewidth=1, label=f"timetable {planned:.1f} trains/h")
     ax.set_xticks(x, names, rotation=45, ha="right", fontsize=8)
     window = (
         f" (whole convoy cycles, warm-up {summary['warmup_s']:.0f} s)"
@@ -211,7 +254,8 @@ def plot_station_throughput(
     )
     ax.set(ylabel="rate [1/h]", title=f"Station throughput{window}")
     ax.grid(axis="y", alpha=0.3)
-    ax.legend(fontsize=8, loc="lower right", framealpha=0.9)
+    # Beside the axes: inside, the legend covered a bar.
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), framealpha=0.9)
     return _save(fig, path or run_dir / "throughput.png")
 
 
@@ -322,6 +366,38 @@ def plot_coupling_graph(
     return _save(fig, path or run_dir / "coupling_graph.png")
 
 
+def plot_headways(run_dir: Path, path: Path | None = None, summary: dict | None = None):
+    """Every headway at every station [s] (the headways table): within a convoy (front to
+    front of a follower behind its predecessor) and between convoys, in line order, the
+    median of each a bar across its station."""
+    if not find_table(run_dir, "headways", partial=False):
+        return None
+    hw = read_table(run_dir, "headways", partial=False)
+    if hw.empty:
+        return None
+    summary = summary if summary is not None else _summary(run_dir)
+    order = [st["station"] for st in summary.get("stations", [])]
+    order += [sid for sid in dict.fromkeys(hw["station"]) if sid not in order]
+    at = {sid: k for k, sid in enumerate(order)}
+    fig, ax = plt.subplots(figsize=(max(6.0, 0.45 * len(order) + 2.5), 4.5))
+    for k, (kind, colour) in enumerate((("within", "tab:red"), ("between", "tab:blue"))):
+        g = hw[hw["kind"] == kind]
+        if g.empty:
+            continue
+        x = g["station"].map(at).to_numpy(float) + (k - 0.5) * 0.3
+        ax.scatter(x, g["headway_s"], s=6, alpha=0.35, color=colour, label=f"{kind} convoys")
+        med = g.groupby("station")["headway_s"].median()
+        xm = med.index.map(at).to_numpy(float) + (k - 0.5) * 0.3
+        ax.hlines(med.to_numpy(), xm - 0.14, xm + 0.14, color=colour, lw=2)
+    ax.plot([], [], color="k", lw=2, label="median")
+    ax.set_xticks(range(len(order)), order, rotation=45 if len(order) > 8 else 0, fontsize=8)
+    ax.set_yscale("log")
+    ax.set(ylabel="headway [s] (front to front, 1 m past the platform)", title="Headways")
+    ax.grid(axis="y", alpha=0.3, which="both")
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    return _save(fig, path or run_dir / "headways.png")
+
+
 def plot_run(run_dir: str | Path, summary: dict | None = None) -> list[Path]:
     """All figures of a run folder (``summary``: its summary.json, if not written yet);
     returns the paths written. A folder of an interrupted or killed run (its
@@ -332,6 +408,7 @@ def plot_run(run_dir: str | Path, summary: dict | None = None) -> list[Path]:
         plot_train_graph(run_dir, title=f"({run_dir.name})", summary=summary),
         plot_rbd_margin(run_dir),
         plot_station_throughput(run_dir, summary=summary),
+        plot_headways(run_dir, summary=summary),
         plot_coupling_graph(run_dir, summary=summary),
     ]
     return [p for p in made if p is not None]

@@ -39,9 +39,19 @@ def plot_sweep(out_dir: str | Path) -> list[Path]:
             continue
         g = df.groupby(key)["trains_per_h"].agg(["mean", "min", "max"])
         fig, ax = plt.subplots(figsize=(6, 4))
-        x = [str(i) for i in g.index]
-        ax.plot(x, g["mean"], marker="o", label="mean over other parameters")
-        ax.fill_between(x, g["min"], g["max"], alpha=0.2, label="min-max")
+        if pd.api.types.is_numeric_dtype(g.index):
+            # A number: a line over its values, the min-max band over the other parameters.
+            x = g.index.to_numpy(float)
+            ax.plot(x, g["mean"], marker="o", label="mean over other parameters")
+            ax.fill_between(x, g["min"], g["max"], alpha=0.2, label="min-max")
+        else:
+            # A category (mode, policy, ...): a bar each, the min-max as an error bar.
+            x = [str(i) for i in g.index]
+            err = [g["mean"] - g["min"], g["max"] - g["mean"]]
+            ax.bar(x, g["mean"], yerr=err, capsize=4, color="tab:blue", alpha=0.8)
+            ax.bar([], [], color="tab:blue", alpha=0.8, label="mean over other parameters")
+            ax.errorbar([], [], yerr=[], color="k", capsize=4, label="min-max")
+        ax.set_ylim(bottom=0.0)
         ax.set(
             xlabel=key,
             ylabel="bottleneck throughput [trains/h]",

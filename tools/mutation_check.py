@@ -739,6 +739,34 @@ MUTANTS = [
            "    if True:",
            "tied rates: the turnback (first on a tie) named, not the place that binds",
            tests=("tests/test_turnback_capacity.py",)),
+    # Issue 23: VC over each block system, energy.
+    Mutant("vc-over-fixed-block-only", "vc_traci/studies/compare.py",
+           "            for signalling in vc_signalling if mode == "
+           '"virtual_coupling" else (mode,):',
+           '            for signalling in ("fixed_block",) if mode == '
+           '"virtual_coupling" else (mode,):',
+           "compare runs VC over fixed block only (no row of VC over moving block)",
+           tests=("tests/test_compare.py",)),
+    Mutant("over-block-against-fixed", "vc_traci/studies/compare.py",
+           '        base, rate = block.get((r["platforms"], r.get("signalling"))), '
+           'r.get("trains_per_h")',
+           '        base, rate = block.get((r["platforms"], "fixed_block")), r.get("trains_per_h")',
+           "every row's ratio taken against fixed block, not the block system it runs on",
+           tests=("tests/test_compare.py",)),
+    Mutant("energy-braking-as-traction", "vc_traci/control/train.py",
+           "    return np.maximum(step, 0.0), np.maximum(-step, 0.0)",
+           "    return np.abs(step), np.maximum(-step, 0.0)",
+           "braking work counted as traction too", tests=("tests/test_energy.py",)),
+    Mutant("energy-rows-lose-sums", "vc_traci/sumo/energy.py",
+           "self._sums = np.array([self._done.get(v, np.zeros(3)) for v in self._ids])",
+           "self._sums = np.array([np.zeros(3) for v in self._ids])",
+           "a train's energy restarts from 0 whenever another train enters or leaves",
+           tests=("tests/test_energy.py",)),
+    Mutant("energy-distance-at-old-speed", "vc_traci/sumo/energy.py",
+           "np.where(np.isfinite(v[:-1]), v[1:] * self.vc.dt_s, 0.0)",
+           "np.where(np.isfinite(v[:-1]), v[:-1] * self.vc.dt_s, 0.0)",
+           "the step's distance at the speed before it (SUMO moves at the new one)",
+           tests=("tests/test_energy.py",)),
 ]
 # fmt: on
 

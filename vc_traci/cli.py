@@ -268,7 +268,9 @@ def _cmd_compare(args) -> int:
         sizes=args.sizes,
         min_passes=args.passes,
         warmup_s=args.warmup,
-        vc_signalling=args.vc_signalling,
+        vc_signalling=(
+            ("fixed_block", "moving_block") if args.vc_signalling == "both" else args.vc_signalling
+        ),
         workers=args.workers,
         progress=not args.no_progress,
     )
@@ -452,9 +454,10 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument(
         "--vc-signalling",
-        choices=("fixed_block", "moving_block"),
-        default="fixed_block",
-        help="signalling between VC convoys (fixed_block: the line's blocks)",
+        choices=("fixed_block", "moving_block", "both"),
+        default="both",
+        help="block system between VC convoys; both (default): VC over each, each beside "
+        "the block system it runs on",
     )
     p.add_argument("--workers", type=_number(int, 1, 256), default=2, help="runs in parallel")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")

@@ -154,6 +154,7 @@ class Scenario:
     coupling: CouplingParams = field(default_factory=CouplingParams)
     deadlock_after_s: float = 600.0  # no train moved for this long: the run stops (deadlock)
     output_format: str = "parquet"  # the run's tables: "parquet" or "csv"
+    regen_efficiency: float = 0.0  # share of the braking work recovered (summary's energy)
 
     def train_for(self, vtype: str) -> TrainParams:
         """The physics of a vType's trains: ``[trains.<vType>]``, else ``[train]``."""
@@ -1140,4 +1141,11 @@ def load_scenario(path: str | Path) -> Scenario:
         coupling,
         deadlock_after,
         output_format,
+        checks.number(
+            data.get("regen_efficiency", config_schema.default("", "regen_efficiency")),
+            "regen_efficiency",
+            src,
+            lo=0.0,
+            hi=1.0,
+        ),
     )

@@ -123,6 +123,16 @@ KEYS: tuple[Key, ...] = (
     ),
     Key(
         "",
+        "regen_efficiency",
+        _NUM,
+        "1",
+        0.0,
+        "share of the braking work at the wheel that regenerative braking recovers, for "
+        "summary.json's net energy (`energy.net_kwh`); 0: none",
+        "0 to 1",
+    ),
+    Key(
+        "",
         "station_policy",
         _STR,
         "",

@@ -150,6 +150,19 @@ def resistance(speed_mps, trains: TrainArrays):
     )
 
 
+def step_work(speed_mps, speed_next_mps, dt_s: float, trains: TrainArrays):
+    """Work at the wheel over one step [J]: ``(traction, braking)``, each >= 0.
+
+    The force that takes each train from v to v' in one step of (1) against its Davis
+    resistance (2) at v is u = M (v' - v) / dt + R(v); the step's distance is v' dt (SUMO's
+    Euler update). Traction work is max(u, 0) v' dt, braking work max(-u, 0) v' dt (the
+    energy the brakes take from the train: regenerative braking recovers a share of it).
+    A NaN speed (a train not there the step before) does no work."""
+    u = trains.mass_kg * (speed_next_mps - speed_mps) / dt_s + resistance(speed_mps, trains)
+    step = np.where(np.isfinite(u), u * speed_next_mps * dt_s, 0.0)
+    return np.maximum(step, 0.0), np.maximum(-step, 0.0)
+
+
 def force_limits(trains: TrainArrays) -> tuple[np.ndarray, np.ndarray]:
     """Control limits (3): -M B <= u <= M T  [N]."""
     return -trains.mass_kg * trains.max_brake, trains.mass_kg * trains.max_traction

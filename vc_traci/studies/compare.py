@@ -31,6 +31,7 @@ from ..errors import ConfigError
 from . import theory
 from .capacity import (
     MODES,
+    SIGNALLING,
     common_stations,
     run_in_child,
     station_policy_for,
@@ -44,17 +45,20 @@ HORIZON_S = 6 * 3600.0  # cap of a saturated run; it ends when the last train ha
 COMPARISON_COLUMNS = [
     "platforms",
     "mode",
-    "bottleneck_station",
+    "signalling",
+    "bottleneck",
     "bottleneck_kind",
+    "tied",
     "trains_per_h",
     "convoys_per_h",
+    "over_block_system",
     "theory_trains_per_h",
     "sim_over_theory",
     "passes",
     "warmup_s",
     "window_s",
     "convoy_size",
-    "theory_bottleneck_station",
+    "theory_bottleneck",
     "theory_bottleneck_kind",
     "theory_binding",
     "n_convoys",
@@ -62,35 +66,54 @@ COMPARISON_COLUMNS = [
     "reliable",
     "collisions",
     "min_rbd_margin_m",
+    "energy_kwh_per_train_km",
     "note",
 ]
 
 
 @dataclass(frozen=True)
 class Job:
+    """One saturated run: a platform rule, a mode, a convoy size and the block system between
+    trains (the mode itself for fixed and moving block; between convoys for VC)."""
+
     platforms: str
     mode: str
     convoy_size: int
+    signalling: str = "fixed_block"
+
+    @property
+    def series(self) -> str:
+        """The run's name in tables and figures: the mode, or VC over its block system."""
+        return series_name(self.mode, self.signalling)
 
     @property
     def folder(self) -> str:
-        return f"{self.platforms}/{self.mode}/size{self.convoy_size}"
+        return f"{self.platforms}/{self.series}/size{self.convoy_size}"
 
     @property
     def policy(self) -> str:
         return station_policy_for(self.platforms, self.convoy_size)
 
 
-def jobs_for(platforms, sizes, modes=MODES) -> list[Job]:
-    """Runs of a comparison: every mode for every size and platform rule, except that on
-    train-long platforms the independent-train modes do not depend on the convoy size."""
+def series_name(mode: str, signalling: str) -> str:
+    """:func:`analysis.metrics.series_name`."""
+    from analysis import metrics
+
+    return metrics.series_name(mode, signalling)
+
+
+def jobs_for(platforms, sizes, modes=MODES, vc_signalling=SIGNALLING) -> list[Job]:
+    """Runs of a comparison: every mode for every size and platform rule, VC over each block
+    system of ``vc_signalling``, except that on train-long platforms the independent-train
+    modes do not depend on the convoy size."""
     out = []
     for rule in platforms:
         for mode in modes:
-            for size in sizes:
-                if mode != "virtual_coupling" and rule == "train" and size != sizes[0]:
-                    continue
-                out.append(Job(rule, mode, size))
+            for signalling in vc_signalling if mode == "virtual_coupling" else (mode,):
+                for size in sizes:
+                    if mode != "virtual_coupling" and rule == "train" and size != sizes[0]:
+                        continue
+                    out.append(Job(rule, mode, size, signalling))
     return out
 
 
@@ -244,7 +267,6 @@ def run_job(
     scenario,
     out_dir: Path,
     min_passes: int,
-    vc_signalling: str,
     warmup_s: float | None,
     n_convoys: int | None = None,
     trunk: list[str] | None = None,
@@ -254,6 +276,8 @@ def run_job(
     capacity is measured at when branches merge (None: all)."""
     n = n_convoys or _initial_convoys(job.convoy_size, min_passes)
     run_dir = out_dir / job.folder
+    # The block system between VC convoys (fixed and moving block: their own).
+    vc_signalling = job.signalling if job.mode == "virtual_coupling" else "fixed_block"
     for attempt in range(1, MAX_ATTEMPTS + 1):
         folder = write_job_scenario(job, scenario, out_dir, n)
         run_in_child(str(folder), str(run_dir), job.mode, vc_signalling)
@@ -282,8 +306,10 @@ def run_job(
     row = {
         "platforms": job.platforms,
         "mode": job.mode,
-        "bottleneck_station": cap["bottleneck_station"],
+        "signalling": job.signalling,
+        "bottleneck": cap["bottleneck_station"],
         "bottleneck_kind": cap["bottleneck_kind"],
+        "tied": " ".join(cap.get("tied") or []),
         "trains_per_h": sim,
         "convoys_per_h": cap["convoys_per_h"],
         "theory_trains_per_h": th["trains_per_h"],
@@ -292,7 +318,7 @@ def run_job(
         "warmup_s": warm,
         "window_s": cap["window_s"],
         "convoy_size": job.convoy_size,
-        "theory_bottleneck_station": th["station"],
+        "theory_bottleneck": th["station"],
         "theory_bottleneck_kind": th["kind"],
         "theory_binding": th["binding"],
         "n_convoys": n,
@@ -300,6 +326,9 @@ def run_job(
         "reliable": cap["reliable"],
         "collisions": summary["collisions"],
         "min_rbd_margin_m": summary["min_rbd_margin_m"],
+        # The whole run's (warm-up included): every train's traction work less the share of
+        # braking recovered, per train-km.
+        "energy_kwh_per_train_km": (summary.get("energy") or {}).get("net_kwh_per_train_km"),
         "note": note,
     }
     return {"row": row, "stations": stations}
@@ -313,7 +342,7 @@ def compare(
     modes=MODES,
     min_passes: int = MIN_PASSES,
     warmup_s: float | None = None,
-    vc_signalling: str = "fixed_block",
+    vc_signalling=SIGNALLING,
     workers: int = 2,
     progress: bool = True,
     n_convoys: int | None = None,
@@ -347,7 +376,12 @@ def compare(
     table_size = own if own in sizes else sizes[0]
     sizes = [table_size] + sorted(s for s in sizes if s != table_size)
     out_dir = Path(out_dir)
-    jobs = jobs_for(platforms, sizes, modes)
+    if isinstance(vc_signalling, str):
+        vc_signalling = (vc_signalling,)
+    for name in vc_signalling:
+        if name not in SIGNALLING:
+            raise ConfigError("vc_signalling", f"must be among {SIGNALLING}, got {name!r}")
+    jobs = jobs_for(platforms, sizes, modes, vc_signalling)
     # Every scenario is generated (and so validated) before the first run starts. A convoy
     # size the line cannot take under a platform rule (no room for its platforms) is
     # reported, not run; any other problem is the user's to fix.
@@ -376,7 +410,7 @@ def compare(
     trunk = common_stations(scenario)
 
     def one(job):
-        res = run_job(job, scenario, out_dir, min_passes, vc_signalling, warmup_s, n_convoys, trunk)
+        res = run_job(job, scenario, out_dir, min_passes, warmup_s, n_convoys, trunk)
         if bar is not None:
             bar.update(1)
         return job, res
@@ -390,6 +424,7 @@ def compare(
         {
             "platforms": j.platforms,
             "mode": j.mode,
+            "signalling": j.signalling,
             "convoy_size": j.convoy_size,
             "passes": 0,
             "reliable": False,
@@ -397,8 +432,15 @@ def compare(
         }
         for j, why in infeasible.items()
     ]
+    over_block_system(rows)
     stations = [
-        {"platforms": j.platforms, "mode": j.mode, "convoy_size": j.convoy_size, **st}
+        {
+            "platforms": j.platforms,
+            "mode": j.mode,
+            "signalling": j.signalling,
+            "convoy_size": j.convoy_size,
+            **st,
+        }
         for j in jobs
         for st in results[j]["stations"]
     ]
@@ -409,6 +451,19 @@ def compare(
     return table
 
 
+def over_block_system(rows: list[dict]) -> None:
+    """Each row's rate over that of the block system it runs on, same platform rule (VC over
+    fixed block against fixed block, ...; a block system against itself: 1)."""
+    block = {
+        (r["platforms"], r["mode"]): r.get("trains_per_h")
+        for r in rows
+        if r["mode"] != "virtual_coupling"
+    }
+    for r in rows:
+        base, rate = block.get((r["platforms"], r.get("signalling"))), r.get("trains_per_h")
+        r["over_block_system"] = rate / base if base and rate else None
+
+
 def table_rows(table, size: int | None = None):
     """The rows of one convoy size (the first one by default), per platform rule."""
     size = int(table["convoy_size"].iloc[0]) if size is None else size
@@ -417,24 +472,26 @@ def table_rows(table, size: int | None = None):
         rows = g[
             (g["convoy_size"] == size) | ((g["mode"] != "virtual_coupling") & (rule == "train"))
         ]
-        yield rule, rows.drop_duplicates("mode")
+        yield rule, rows.drop_duplicates(["mode", "signalling"])
 
 
 def ratio_table(table, size: int | None = None) -> str:
-    """One table per platform rule: bottleneck rate per mode, the theory, the ratio, the
-    passes and the window, and the ratios to fixed and moving block."""
+    """One table per platform rule: bottleneck rate per mode (VC over each block system), the
+    theory, the ratio, the passes and the window, the ratio to the block system the row runs
+    on, and the ratios to fixed and moving block."""
     out = []
     for rule, rows in table_rows(table, size):
-        by_mode = {r["mode"]: r for r in rows.to_dict("records")}
+        records = rows.to_dict("records")
+        by_mode = {series_name(r["mode"], r["signalling"]): r for r in records}
         fb = by_mode.get("fixed_block", {}).get("trains_per_h")
         mb = by_mode.get("moving_block", {}).get("trains_per_h")
         out.append(f"platforms = {rule} (convoy size {int(rows['convoy_size'].max())})")
         out.append(
-            f"{'mode':18} {'bottleneck':>10} {'trains/h':>9} {'convoys/h':>10} {'theory':>8} "
-            f"{'sim/th':>7} {'passes':>7} {'warm-up s':>10} {'window s':>9} {'/fixed':>7} "
-            f"{'/moving':>8}"
+            f"{'mode':24} {'signalling':>13} {'bottleneck':>10} {'trains/h':>9} "
+            f"{'convoys/h':>10} {'theory':>8} {'sim/th':>7} {'passes':>7} {'window s':>9} "
+            f"{'/block':>7} {'/fixed':>7} {'/moving':>8}"
         )
-        for mode, r in by_mode.items():
+        for r in records:
 
             def f(x, w, p=1):
                 ok = x is not None and not (isinstance(x, float) and math.isnan(x))
@@ -445,14 +502,17 @@ def ratio_table(table, size: int | None = None) -> str:
 
             flag = "" if r["reliable"] else "  (few passes)"
             out.append(
-                f"{mode:18} {str(r['bottleneck_station']):>10} {f(r['trains_per_h'], 9)} "
-                f"{f(r['convoys_per_h'], 10)} {f(r['theory_trains_per_h'], 8)} "
-                f"{f(r['sim_over_theory'], 7, 3)} {int(r['passes']):7d} {f(r['warmup_s'], 10, 0)} "
-                f"{f(r['window_s'], 9, 0)} {ratio(fb)} {ratio(mb):>8}{flag}"
+                f"{r['mode']:24} {r['signalling']:>13} {str(r['bottleneck']):>10} "
+                f"{f(r['trains_per_h'], 9)} {f(r['convoys_per_h'], 10)} "
+                f"{f(r['theory_trains_per_h'], 8)} {f(r['sim_over_theory'], 7, 3)} "
+                f"{int(r['passes']):7d} {f(r['window_s'], 9, 0)} "
+                f"{f(r.get('over_block_system'), 7, 2)} {ratio(fb)} {ratio(mb):>8}{flag}"
             )
         out.append("")
     out.append(
-        "trains/h at the bottleneck station in steady state: passes after the warm-up, in whole "
-        "convoy cycles; theory: minimum headway from the model's rules (docs/capacity.md)"
+        "trains/h at the bottleneck in steady state: passes after the warm-up, in whole convoy "
+        "cycles; signalling: the block system between trains (VC: between convoys); /block: "
+        "over that block system; theory: minimum headway from the model's rules "
+        "(docs/capacity.md)"
     )
     return "\n".join(out)

@@ -98,6 +98,7 @@ METRICS = [
     "min_rbd_margin_m",
     "collisions",
     "infeasible_steps",
+    "energy_kwh_per_train_km",
     "wall_s",
     "sim_s",
 ]
@@ -340,6 +341,7 @@ def run_point(scenario_path: str, point: dict, work_dir: str) -> dict:
         "min_rbd_margin_m": s["min_rbd_margin_m"],
         "collisions": s["collisions"],
         "infeasible_steps": s["infeasible_steps"],
+        "energy_kwh_per_train_km": (s.get("energy") or {}).get("net_kwh_per_train_km"),
         "wall_s": s["wall_s"],
         "sim_s": s["sim_s"],
     }

@@ -1049,15 +1049,20 @@ def _turnback_row(into: Line, out: Line, mode: str) -> dict:
         cycle, binding = math.nan, 'coupling.turnback = "train": not modelled'
     else:
         cycle, binding = independent_turnback_cycle(into, out)
+    return _row(out.turnback, "turnback", into.length, cycle, n, math.nan, binding)
+
+
+def _row(place, kind, position_m, cycle_s, n, within_s, binding) -> dict:
+    """One row of the theory's table: a place's cycle for ``n`` trains, and its rates."""
     return {
-        "station": out.turnback,
-        "kind": "turnback",
-        "position_m": round(into.length, 3),
-        "cycle_s": round(cycle, 3),
+        "station": place,
+        "kind": kind,
+        "position_m": round(position_m, 3),
+        "cycle_s": round(cycle_s, 3),
         "trains_per_cycle": n,
-        "trains_per_h": round(n * 3600.0 / cycle, 3),
-        "convoys_per_h": round(3600.0 / cycle, 3),
-        "within_convoy_s": math.nan,
+        "trains_per_h": round(n * 3600.0 / cycle_s, 3),
+        "convoys_per_h": round(3600.0 / cycle_s, 3),
+        "within_convoy_s": round(within_s, 3),
         "binding": binding,
     }
 
@@ -1092,19 +1097,7 @@ def _station_rows(line: Line, mode: str, signalling: str, stations=None) -> list
                 )
             else:
                 binding = f"{entry} + {n} sequential dwells of {st.dwell_s:g} s"
-        rows.append(
-            {
-                "station": st.id,
-                "kind": "station",
-                "position_m": round(st.end, 3),
-                "cycle_s": round(cycle, 3),
-                "trains_per_cycle": n,
-                "trains_per_h": round(n * 3600.0 / cycle, 3),
-                "convoys_per_h": round(3600.0 / cycle, 3),
-                "within_convoy_s": round(within, 3),
-                "binding": binding,
-            }
-        )
+        rows.append(_row(st.id, "station", st.end, cycle, n, within, binding))
     return rows
 
 

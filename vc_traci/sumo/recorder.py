@@ -23,6 +23,7 @@ import pandas as pd
 from ..control import train
 from ..outputs import SUMO_TRAJECTORY_COLUMNS, read_table
 from . import kernels as rk
+from .energy import EnergyMeter
 from .plugin import INVALID, VirtualCouplingListener
 from .routes import station_arrays, widen
 
@@ -80,6 +81,7 @@ class RunRecorder:
         self._prev_pos = np.zeros(0)
         self._physics = None  # the vehicles' physics, for the force column of a sample
         self._flags = np.zeros(0, dtype=np.int8)
+        self.energy = EnergyMeter(listener)  # traction and braking work of every train
 
     def _sync(self) -> None:
         vc = self.vc
@@ -211,6 +213,7 @@ class RunRecorder:
                     self._count_overlaps()
             if any_high:
                 self.max_overspeed = max(self.max_overspeed, float(high))
+        self.energy.update()
         n = len(self._ids)
         if n:
             self._stations(t, n)

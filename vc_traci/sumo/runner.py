@@ -496,6 +496,11 @@ def _finish(
         "min_rbd_margin_m": recorder.min_margin
         if vc and recorder.min_margin < float("inf")
         else None,
+        "energy": recorder.energy.summary(scenario.regen_efficiency),
+        # The timetable's own rate (the route files' departures), beside the measured ones.
+        "planned_trains_per_h": metrics.planned_rate_per_h(
+            [v.depart for v in scenario.vehicles.values()]
+        ),
         "collisions": count_collisions(sumo_dir / "collisions.xml"),
         "true_gap_overlaps": recorder.overlaps if vc else None,
         "max_follower_overspeed_mps": recorder.max_overspeed
