@@ -300,6 +300,11 @@ def run_job(
         cap = metrics.line_capacity([st for st in stations if st["station"] in trunk])
         table = table[table["station"].isin(trunk)]
         note = f"trunk {'/'.join(trunk)}; theory of one route (merge conflicts not modelled)"
+    if summary.get("ended") == "deadlock":
+        # The rate is measured, but a run that locks up is a result to see, not to hide.
+        at = (summary.get("deadlock") or {}).get("at_s")
+        what = "the run ended in a deadlock" + (f" at {at:.0f} s" if at is not None else "")
+        note = "; ".join(x for x in (note, what) if x)
     th = theory.bottleneck(table)
     cap = name_tied_bottleneck(cap, stations, th)
     sim = cap["trains_per_h"]
