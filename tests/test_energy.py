@@ -41,15 +41,17 @@ def test_work_of_a_hand_computed_profile():
 
 
 def test_run_energy_is_every_trains_step_work(metro_copy, tmp_path):
-    """On SUMO (metro_line_one_way, 400 s, every step sampled): summary.json's energy is the
+    """On SUMO (metro_line_one_way, 350 s, every step sampled): summary.json's energy is the
     step work of every train's sampled speeds, summed (followers and SUMO's leaders alike);
-    the net is traction less regen_efficiency x braking; train-km is the distance run."""
+    the net is traction less regen_efficiency x braking; train-km is the distance run, each
+    step at its new speed (the run ends with every train running at 17-22 m/s, so a distance
+    taken at the old speed would differ)."""
     toml = metro_copy / "vc.toml"
     toml.write_text(
         "regen_efficiency = 0.6\n"
         + re.sub(
             r"(?m)^trajectory_every_s.*$",
-            "trajectory_every_s = 0.1\nend_s = 400.0",
+            "trajectory_every_s = 0.1\nend_s = 350.0",
             toml.read_text(),
         )
     )
@@ -60,6 +62,7 @@ def test_run_energy_is_every_trains_step_work(metro_copy, tmp_path):
     params = train.TrainParams(mass_kg=383000.0, length_m=100.0)
     arrays = train.TrainArrays.stack([params])
     traction = braking = km = 0.0
+    assert (traj.groupby("train")["speed"].last() > 10.0).all()
     for _, g in traj.groupby("train"):
         v = g["speed"].to_numpy(float)
         t, b = train.step_work(v[:-1], v[1:], 0.1, arrays)
