@@ -256,6 +256,26 @@ def series_name(mode: str, signalling: str) -> str:
     return f"virtual_coupling_over_{signalling}"
 
 
+def turnback_summary(
+    reversals: pd.DataFrame,
+    convoy_of: dict[str, str],
+    warmup_s: float = 0.0,
+    min_passes: int = MIN_PASSES,
+) -> list[dict]:
+    """Per turnback (the edge a train reversed on): each reversal a pass, rated as a station
+    is (:func:`station_summary`), keyed ``turnback``."""
+    out = station_summary(
+        reversals.rename(columns={"turnback": "station"}),
+        convoy_of,
+        list(dict.fromkeys(reversals["turnback"])),
+        warmup_s=warmup_s,
+        min_passes=min_passes,
+    )
+    for tb in out:
+        tb["turnback"] = tb.pop("station")
+    return out
+
+
 def line_capacity(stations: list[dict], turnbacks: list[dict] | None = None) -> dict:
     """The bottleneck: the place with the lowest trains_per_h among the reliable ones (all
     places with a rate when none is reliable; then ``reliable`` is false), over the stations

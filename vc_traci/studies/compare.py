@@ -84,6 +84,8 @@ class Job:
     @property
     def series(self) -> str:
         """The run's name in tables and figures: the mode, or VC over its block system."""
+        from analysis.metrics import series_name
+
         return series_name(self.mode, self.signalling)
 
     @property
@@ -93,13 +95,6 @@ class Job:
     @property
     def policy(self) -> str:
         return station_policy_for(self.platforms, self.convoy_size)
-
-
-def series_name(mode: str, signalling: str) -> str:
-    """:func:`analysis.metrics.series_name`."""
-    from analysis import metrics
-
-    return metrics.series_name(mode, signalling)
 
 
 def jobs_for(platforms, sizes, modes=MODES, vc_signalling=SIGNALLING) -> list[Job]:
@@ -154,16 +149,8 @@ def measure(run_dir: Path, mode: str, min_passes: int, warmup_s: float | None = 
     if (summary.get("turnbacks") or {}).get("reversals"):
         # Each reversal a pass of its pocket, in the same window as the stations.
         reversals = read_table(run_dir, "turnbacks", partial=False)
-        turnbacks = metrics.station_summary(
-            reversals.rename(columns={"turnback": "station"}),
-            convoy_of,
-            list(dict.fromkeys(reversals["turnback"])),
-            warmup_s=warm,
-            min_passes=min_passes,
-        )
-        for tb in turnbacks:
-            tb["turnback"] = tb["station"]
-    cap = metrics.line_capacity(stations, [dict(tb) for tb in turnbacks])
+        turnbacks = metrics.turnback_summary(reversals, convoy_of, warm, min_passes)
+    cap = metrics.line_capacity(stations, turnbacks)
     places = [dict(st, kind="station") for st in stations]
     if turnbacks:
         # Route order: a turnback before the first station whose first pass comes after its
@@ -175,7 +162,7 @@ def measure(run_dir: Path, mode: str, min_passes: int, warmup_s: float | None = 
                 (i for i, p in enumerate(places) if first.get(p["station"], -1.0) > at),
                 len(places),
             )
-            places.insert(k, dict(tb, kind="turnback"))
+            places.insert(k, dict(tb, station=tb["turnback"], kind="turnback"))
     return places, cap, warm, summary
 
 
@@ -484,10 +471,12 @@ def ratio_table(table, size: int | None = None) -> str:
     """One table per platform rule: bottleneck rate per mode (VC over each block system), the
     theory, the ratio, the passes and the window, the ratio to the block system the row runs
     on, and the ratios to fixed and moving block."""
+    from analysis import metrics
+
     out = []
     for rule, rows in table_rows(table, size):
         records = rows.to_dict("records")
-        by_mode = {series_name(r["mode"], r["signalling"]): r for r in records}
+        by_mode = {metrics.series_name(r["mode"], r["signalling"]): r for r in records}
         fb = by_mode.get("fixed_block", {}).get("trains_per_h")
         mb = by_mode.get("moving_block", {}).get("trains_per_h")
         out.append(f"platforms = {rule} (convoy size {int(rows['convoy_size'].max())})")

@@ -399,7 +399,7 @@ def read_legs(folder: str | Path) -> list[Line]:
                 reversed_front_m=reversed_front,
                 turnback_policy=scenario.coupling.turnback,
                 turnback=edges[lo - 1] if j else "",
-                approach_end_m=approach_end if j else math.nan,
+                approach_end_m=approach_end,
                 junction_exit_m=(
                     leg["starts"][edges[lo + 1]] if j and lo + 1 < hi else leg["length"]
                 ),

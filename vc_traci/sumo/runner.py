@@ -454,14 +454,7 @@ def _finish(
     stations = metrics.station_summary(passes, convoy_of, order, warmup_s=warmup_s)
     # Turnbacks: each reversal a pass of the edge it was made on, rated as a station is.
     reversals = pd.DataFrame(listener.moves.reversal_events, columns=TURNBACK_COLUMNS)
-    turnbacks = metrics.station_summary(
-        reversals.rename(columns={"turnback": "station"}),
-        convoy_of,
-        list(dict.fromkeys(reversals["turnback"])),
-        warmup_s=warmup_s,
-    )
-    for tb in turnbacks:
-        tb["turnback"] = tb.pop("station")
+    turnbacks = metrics.turnback_summary(reversals, convoy_of, warmup_s=warmup_s)
     for st in stations:
         st["position_m"] = positions.get(st["station"])
     summary = {
