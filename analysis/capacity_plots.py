@@ -198,7 +198,7 @@ def plot_comparison(out_dir: str | Path) -> list[Path]:
         rows = rows[(rows["convoy_size"] == first) | (rows["mode"] != "virtual_coupling")]
         capacity = {
             r["series"]: (
-                r.get("bottleneck", r.get("bottleneck_station")),
+                r.get("bottleneck"),
                 float(r["trains_per_h"]),
             )
             for r in rows.to_dict("records")

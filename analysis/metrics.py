@@ -281,16 +281,18 @@ def line_capacity(stations: list[dict], turnbacks: list[dict] | None = None) -> 
     places with a rate when none is reliable; then ``reliable`` is false), over the stations
     and the turnbacks (each reversal a pass). ``bottleneck_kind`` says which it is; ``tied``
     lists every place whose rate is above the lowest by less than one pass in its window
-    (3600 / window_s trains/h, the resolution of a count): a line that runs at one rate end
-    to end ties everywhere, and its bottleneck is then its timetable rather than a place. On
-    a tie a turnback comes first: every station after it inherits its rate."""
+    (3600 / window_s trains/h, the resolution of a count). On a tie a turnback comes first:
+    every station after it inherits its rate. A line whose places all tie (more than one)
+    runs at one rate end to end: the rate trains are put on it binds, its timetable or
+    their insertion, not a place on it. Then ``bottleneck`` is None and ``bottleneck_kind``
+    is ``"insertion"``; the rate is still the lowest measured."""
     places = [dict(s, kind="station", place=s["station"]) for s in stations]
     places += [dict(t, kind="turnback", place=t["turnback"]) for t in turnbacks or []]
     rated = [s for s in places if s.get("trains_per_h") is not None]
     pool = [s for s in rated if s.get("reliable")] or rated
     if not pool:
         return {
-            "bottleneck_station": None,
+            "bottleneck": None,
             "bottleneck_kind": None,
             "trains_per_h": None,
             "convoys_per_h": None,
@@ -302,9 +304,10 @@ def line_capacity(stations: list[dict], turnbacks: list[dict] | None = None) -> 
     low = min(s["trains_per_h"] for s in pool)
     tied = [s for s in pool if s["trains_per_h"] - low < 3600.0 / max(s["window_s"], 1e-9) - 1e-9]
     b = min(tied, key=lambda s: (s["kind"] != "turnback", s["trains_per_h"]))
+    everywhere = len(tied) > 1 and len(tied) == len(pool)
     return {
-        "bottleneck_station": b["place"],
-        "bottleneck_kind": b["kind"],
+        "bottleneck": None if everywhere else b["place"],
+        "bottleneck_kind": "insertion" if everywhere else b["kind"],
         "trains_per_h": b["trains_per_h"],
         "convoys_per_h": b["convoys_per_h"],
         "passes": b["passes"],

@@ -131,18 +131,19 @@ def test_few_passes_are_flagged_and_the_bottleneck_skips_them():
     st = metrics.station_summary(passes, {}, ["A", "B"], min_passes=10)
     assert [s["reliable"] for s in st] == [False, True]
     cap = metrics.line_capacity(st)
-    assert cap["bottleneck_station"] == "B" and cap["trains_per_h"] == pytest.approx(30.0)
+    assert cap["bottleneck"] == "B" and cap["trains_per_h"] == pytest.approx(30.0)
     assert cap["reliable"] and cap["passes"] == 12
     # Nothing reliable: the lowest rate anyway, flagged.
     cap = metrics.line_capacity(metrics.station_summary(passes, {}, ["A", "B"], min_passes=50))
-    assert cap["bottleneck_station"] == "A" and not cap["reliable"]
-    assert metrics.line_capacity([])["bottleneck_station"] is None
+    assert cap["bottleneck"] == "A" and not cap["reliable"]
+    assert metrics.line_capacity([])["bottleneck"] is None
 
 
 def test_a_turnback_is_a_place_of_the_line_and_ties_are_named():
     """A turnback's reversals are its passes: slower than every station, it is the
-    bottleneck (kind turnback); at the stations' rate it ties with them and comes first (the
-    stations after it inherit its rate); stations at one rate all tie."""
+    bottleneck (kind turnback); at the rate of the slowest station it ties with it and comes
+    first (the stations after it inherit its rate). Every place at one rate: no place binds,
+    the rate trains are put on the line does (``insertion``), and the tie lists them all."""
     fast, _ = _timetable(25, 1, 100.0, 0.0)  # 36/h
     slow, _ = _timetable(13, 1, 200.0, 0.0)  # 18/h
     stations = metrics.station_summary(
@@ -151,16 +152,24 @@ def test_a_turnback_is_a_place_of_the_line_and_ties_are_named():
     (pocket,) = metrics.station_summary(slow.assign(station="pE"), {}, ["pE"])
     pocket["turnback"] = pocket.pop("station")
     cap = metrics.line_capacity(stations, [pocket])
-    assert (cap["bottleneck_station"], cap["bottleneck_kind"]) == ("pE", "turnback")
+    assert (cap["bottleneck"], cap["bottleneck_kind"]) == ("pE", "turnback")
     assert cap["trains_per_h"] == pytest.approx(18.0) and cap["tied"] == ["pE"]
+    # B as slow as the pocket: the two tie, the turnback is named.
+    partly = metrics.station_summary(
+        pd.concat([fast.assign(station="A"), slow.assign(station="B")]), {}, ["A", "B"]
+    )
+    cap = metrics.line_capacity(partly, [pocket])
+    assert (cap["bottleneck"], cap["bottleneck_kind"]) == ("pE", "turnback")
+    assert cap["tied"] == ["B", "pE"]
     (same,) = metrics.station_summary(fast.assign(station="pE"), {}, ["pE"])
     same["turnback"] = same.pop("station")
-    cap = metrics.line_capacity(stations, [same])
-    assert (cap["bottleneck_station"], cap["bottleneck_kind"]) == ("pE", "turnback")
-    assert cap["tied"] == ["A", "B", "pE"]
-    cap = metrics.line_capacity(stations)
-    assert (cap["bottleneck_station"], cap["bottleneck_kind"]) == ("A", "station")
-    assert cap["tied"] == ["A", "B"]
+    for turnbacks, places in (([same], ["A", "B", "pE"]), (None, ["A", "B"])):
+        cap = metrics.line_capacity(stations, turnbacks)
+        assert (cap["bottleneck"], cap["bottleneck_kind"]) == (None, "insertion")
+        assert cap["tied"] == places and cap["trains_per_h"] == pytest.approx(36.0)
+    # One place alone is no tie.
+    one = metrics.line_capacity(stations[:1])
+    assert (one["bottleneck"], one["bottleneck_kind"]) == ("A", "station")
 
 
 def test_warm_up_is_the_first_pass_at_the_last_station():

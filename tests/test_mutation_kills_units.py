@@ -7,6 +7,8 @@ B = T = 2, L = 100 m, d0 = 10 m); each test names the behaviour it pins.
 import numpy as np
 import pandas as pd
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from analysis import metrics
 from vc_traci.control import barriers, discrete_barriers, qp, train
@@ -260,6 +262,27 @@ def test_stopping_law_and_dwell():
     assert stops.dwell_until[0] == pytest.approx(21.0)
     assert stops.update(15.0, a(99.8), a(0.0))[0] == -1.5
     assert stops.update(21.0, a(99.8), a(0.0))[0] == np.inf
+
+
+@settings(max_examples=300, deadline=None)
+@given(
+    short_m=st.floats(0.0, 5.0),
+    decel=st.floats(0.3, 3.0),
+    sharing=st.booleans(),
+)
+def test_a_follower_at_rest_short_of_its_stop_is_never_held_there(short_m, decel, sharing):
+    """At rest ``short_m`` before its stop point, a follower has either arrived (its dwell
+    starts) or the stopping law moves it on (cap > 0): never both not. Seen in a saturated
+    flagship run: a follower held 0.53 m short by its predecessor, then asked by the law
+    for -0.24 m/s^2 at rest (b = 1.5), stood for good and deadlocked the line."""
+    point = 500.0
+    arrive_from = np.array([[450.0]]) if sharing else None
+    stops = StationStops(
+        np.array([[point]]), np.array([[30.0]]), np.array([decel]), arrive_from_m=arrive_from
+    )
+    cap = stops.update(0.0, a(point - short_m), a(0.0))
+    arrived = not np.isnan(stops.dwell_until[0])
+    assert arrived or cap[0] > 0.0, (short_m, decel, cap[0])
 
 
 def test_a_follower_sharing_a_platform_arrives_behind_its_predecessor():

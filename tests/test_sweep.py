@@ -138,7 +138,7 @@ def test_grid_over_mode_convoy_size_and_platforms_runs(tmp_path, metro_copy):
     ]
     for row in rows:
         assert row["collisions"] == "0" and float(row["trains_per_h"]) > 0
-        assert row["bottleneck_station"].startswith("S") and int(row["passes"]) > 0
+        assert row["bottleneck"].startswith("S") and int(row["passes"]) > 0
         assert row["theory_trains_per_h"] == ""  # theory = false
     assert (out / "throughput_vs_mode.png").is_file()
     # Sizes 1 and 2 per mode and platform rule: the capacity curve, also redrawn by analysis.

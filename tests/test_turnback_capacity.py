@@ -103,7 +103,7 @@ def test_fixed_block_turnback_theory_matches_sumo(fixed_block_run):
     # the simulated rates tie along the westbound line; the theory names which one binds
     places, cap, _, _ = measure(run, "fixed_block", 3, warmup_s=1500.0)
     named = name_tied_bottleneck(cap, places, th.bottleneck(table))
-    assert "S12_W" in cap["tied"] and named["bottleneck_station"] == "S12_W"
+    assert "S12_W" in cap["tied"] and named["bottleneck"] == "S12_W"
     assert named["bottleneck_kind"] == "station"
 
 
@@ -153,5 +153,5 @@ def test_a_long_pocket_against_sumo(tmp_path, mode, place, kind):
     assert (b["station"], b["kind"]) == (place, kind)
     places, cap, _, _ = measure(tmp_path / "run", mode, 6)
     cap = name_tied_bottleneck(cap, places, b)
-    assert (cap["bottleneck_station"], cap["bottleneck_kind"]) == (place, kind)
+    assert (cap["bottleneck"], cap["bottleneck_kind"]) == (place, kind)
     assert cap["trains_per_h"] == pytest.approx(b["trains_per_h"], rel=0.05)

@@ -767,6 +767,16 @@ MUTANTS = [
            "np.where(np.isfinite(v[:-1]), v[:-1] * self.vc.dt_s, 0.0)",
            "the step's distance at the speed before it (SUMO moves at the new one)",
            tests=("tests/test_energy.py",)),
+    Mutant("arrival-ignores-holding-band", "vc_traci/control/stopping.py",
+           "self.arrive_from_m = np.minimum(near, held)",
+           "self.arrive_from_m = near",
+           "a follower at rest in the stopping law's holding band never arrives (held for good)",
+           tests=("tests/test_mutation_kills_units.py",)),
+    Mutant("all-tied-names-a-place", "analysis/metrics.py",
+           "everywhere = len(tied) > 1 and len(tied) == len(pool)",
+           "everywhere = False",
+           "a line whose places all tie names one of them as its bottleneck",
+           tests=("tests/test_metrics.py",)),
 ]
 # fmt: on
 

@@ -12,9 +12,20 @@ import numpy as np
 
 ARRIVED_WITHIN_M = 0.5  # a follower at rest this close to its stop point has arrived
 AT_REST_MPS = 0.05
+STOPPING_TIME_CONSTANT_S = 1.0  # T_c of the stopping law
 
 
-def stopping_acceleration(remaining_m, speed_mps, decel_mps2, time_constant_s: float = 1.0):
+def holding_band_m(decel_mps2, time_constant_s: float = STOPPING_TIME_CONSTANT_S):
+    """How far short of its stop point [m] the stopping law holds a train at rest: at v = 0
+    it asks for a = -b + sqrt(2 b x) / T_c, which is not positive for x <= b T_c^2 / 2. A
+    follower that came to rest that close (held behind its predecessor, say) would never
+    move again and never count as arrived: arrival must reach at least this far."""
+    return 0.5 * np.asarray(decel_mps2, dtype=float) * time_constant_s**2
+
+
+def stopping_acceleration(
+    remaining_m, speed_mps, decel_mps2, time_constant_s: float = STOPPING_TIME_CONSTANT_S
+):
     """Track the braking curve v_c(x) = sqrt(2 b x) to a stop ``remaining_m`` ahead [m/s^2].
 
     a = -b + (v_c - v) / T_c: on the curve the train decelerates at exactly b and stops at the
@@ -31,8 +42,10 @@ class StationStops:
     A follower has arrived when it is at rest at or beyond ``arrive_from_m`` of its next stop:
     by default within ARRIVED_WITHIN_M of the stop point (the ``sequential`` policy); a
     follower sharing a platform stops behind its predecessor, anywhere with at least half
-    the train on the platform. ``update`` advances the stop state each step and returns the
-    stopping-law cap on the reference acceleration (+inf where no stop applies).
+    the train on the platform. Either way at least within the stopping law's holding band
+    (:func:`holding_band_m`): at rest there, the law would hold it for ever. ``update``
+    advances the stop state each step and returns the stopping-law cap on the reference
+    acceleration (+inf where no stop applies).
     """
 
     def __init__(
@@ -46,8 +59,11 @@ class StationStops:
     ):
         n, width = points_m.shape
         self.points_m, self.dwell_s = points_m, dwell_s
-        self.arrive_from_m = points_m - ARRIVED_WITHIN_M if arrive_from_m is None else arrive_from_m
         self.decel_mps2 = np.asarray(decel_mps2, dtype=float)
+        # (1 cm beyond the band: at its edge the law asks for exactly a = 0.)
+        held = points_m - (np.broadcast_to(holding_band_m(self.decel_mps2), (n,))[:, None] + 0.01)
+        near = points_m - ARRIVED_WITHIN_M if arrive_from_m is None else arrive_from_m
+        self.arrive_from_m = np.minimum(near, held)
         self.next = np.zeros(n, dtype=int) if next_stop is None else np.asarray(next_stop, int)
         self.dwell_until = np.full(n, np.nan) if dwell_until is None else np.asarray(dwell_until)
         self._rows = np.arange(n)

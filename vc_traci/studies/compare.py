@@ -176,7 +176,7 @@ def name_tied_bottleneck(cap: dict, places: list[dict], theory_bottleneck: dict 
     place = next(p for p in places if p["station"] == theory_bottleneck["station"])
     return {
         **cap,
-        "bottleneck_station": place["station"],
+        "bottleneck": place["station"],
         "bottleneck_kind": place["kind"],
         "trains_per_h": place["trains_per_h"],
         "convoys_per_h": place["convoys_per_h"],
@@ -299,7 +299,7 @@ def run_job(
         "platforms": job.platforms,
         "mode": job.mode,
         "signalling": job.signalling,
-        "bottleneck": cap["bottleneck_station"],
+        "bottleneck": cap["bottleneck"],
         "bottleneck_kind": cap["bottleneck_kind"],
         "tied": " ".join(cap.get("tied") or []),
         "trains_per_h": sim,

@@ -83,7 +83,7 @@ GRID_RANGES = {
     "platforms": PLATFORMS,
 }
 METRICS = [
-    "bottleneck_station",
+    "bottleneck",
     "bottleneck_kind",
     "trains_per_h",
     "convoys_per_h",
@@ -323,10 +323,10 @@ def run_point(scenario_path: str, point: dict, work_dir: str) -> dict:
         signalling = point.get("signalling", "fixed_block")
         th = theory.bottleneck(theory.station_headways(folder, point["mode"], signalling))
     cap = name_tied_bottleneck(cap, stations, th)
-    b = next((st for st in stations if st["station"] == cap["bottleneck_station"]), {})
+    b = next((st for st in stations if st["station"] == cap["bottleneck"]), {})
     sim = cap["trains_per_h"]
     return {
-        "bottleneck_station": cap["bottleneck_station"],
+        "bottleneck": cap["bottleneck"],
         "bottleneck_kind": cap["bottleneck_kind"],
         "trains_per_h": sim,
         "convoys_per_h": cap["convoys_per_h"],

@@ -625,18 +625,22 @@ def format_summary(summary: dict) -> str:
             f"{tb['releases']}, coupled again {tb['recoupled']}"
         )
     cap = summary["line_capacity"]
-    if cap["bottleneck_station"] is not None:
+    rates = (
+        f"{cap['trains_per_h']:.1f} trains/h, {cap['convoys_per_h']:.1f} convoys/h "
+        f"({cap['passes']} passes in {cap['window_s']:.0f} s after a "
+        f"{summary['warmup_s']:.0f} s warm-up; rates count whole convoy cycles)"
+        if cap["trains_per_h"] is not None
+        else ""
+    )
+    tied = len(cap.get("tied") or [])
+    if cap["bottleneck"] is not None:
         kind = cap.get("bottleneck_kind") or "station"
-        tied = len(cap.get("tied") or [])
-        places = len(summary["stations"]) + len((summary.get("turnbacks") or {}).get("places", []))
-        ties = f"; {tied} places tie" if tied > 1 else ""
-        ties += ": the line runs at one rate" if tied > 1 and tied == places else ""
+        ties = f"; {tied} places tie: {', '.join(cap['tied'])}" if tied > 1 else ""
+        lines.append(f"bottleneck {cap['bottleneck']} ({kind}{ties}): {rates}")
+    elif cap["trains_per_h"] is not None:
         lines.append(
-            f"bottleneck {cap['bottleneck_station']} ({kind}{ties}): "
-            f"{cap['trains_per_h']:.1f} trains/h, "
-            f"{cap['convoys_per_h']:.1f} convoys/h ({cap['passes']} passes in "
-            f"{cap['window_s']:.0f} s after a {summary['warmup_s']:.0f} s warm-up; rates count "
-            "whole convoy cycles)"
+            f"bottleneck: none on the line (all {tied} places tie: it runs at the rate its "
+            f"trains are put on it): {rates}"
         )
     else:
         lines.append("bottleneck: none (no station has a rate from enough passes)")
