@@ -276,7 +276,9 @@ def turnback_summary(
     return out
 
 
-def line_capacity(stations: list[dict], turnbacks: list[dict] | None = None) -> dict:
+def line_capacity(
+    stations: list[dict], turnbacks: list[dict] | None = None, saturated: bool = False
+) -> dict:
     """The bottleneck: the place with the lowest trains_per_h among the reliable ones (all
     places with a rate when none is reliable; then ``reliable`` is false), over the stations
     and the turnbacks (each reversal a pass). ``bottleneck_kind`` says which it is; ``tied``
@@ -285,7 +287,10 @@ def line_capacity(stations: list[dict], turnbacks: list[dict] | None = None) -> 
     every station after it inherits its rate. A line whose places all tie (more than one)
     runs at one rate end to end: the rate trains are put on it binds, its timetable or
     their insertion, not a place on it. Then ``bottleneck`` is None and ``bottleneck_kind``
-    is ``"insertion"``; the rate is still the lowest measured."""
+    is ``"insertion"``; the rate is still the lowest measured. Not so in a ``saturated`` run
+    (``compare``, sweeps): trains queue to enter, every place before the bottleneck runs at
+    its rate too, and a place does bind, one the rates alone cannot name; the lowest-rated
+    of the tied places is named (``compare.name_tied_bottleneck`` names the theory's)."""
     places = [dict(s, kind="station", place=s["station"]) for s in stations]
     places += [dict(t, kind="turnback", place=t["turnback"]) for t in turnbacks or []]
     rated = [s for s in places if s.get("trains_per_h") is not None]
@@ -304,7 +309,7 @@ def line_capacity(stations: list[dict], turnbacks: list[dict] | None = None) -> 
     low = min(s["trains_per_h"] for s in pool)
     tied = [s for s in pool if s["trains_per_h"] - low < 3600.0 / max(s["window_s"], 1e-9) - 1e-9]
     b = min(tied, key=lambda s: (s["kind"] != "turnback", s["trains_per_h"]))
-    everywhere = len(tied) > 1 and len(tied) == len(pool)
+    everywhere = not saturated and len(tied) > 1 and len(tied) == len(pool)
     return {
         "bottleneck": None if everywhere else b["place"],
         "bottleneck_kind": "insertion" if everywhere else b["kind"],

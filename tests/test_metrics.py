@@ -167,6 +167,12 @@ def test_a_turnback_is_a_place_of_the_line_and_ties_are_named():
         cap = metrics.line_capacity(stations, turnbacks)
         assert (cap["bottleneck"], cap["bottleneck_kind"]) == (None, "insertion")
         assert cap["tied"] == places and cap["trains_per_h"] == pytest.approx(36.0)
+    # Saturated (compare, sweeps), a tie everywhere still has a place that binds: the
+    # turnback first, then the lowest rate.
+    cap = metrics.line_capacity(stations, [same], saturated=True)
+    assert (cap["bottleneck"], cap["bottleneck_kind"]) == ("pE", "turnback")
+    cap = metrics.line_capacity(stations, saturated=True)
+    assert (cap["bottleneck"], cap["bottleneck_kind"]) == ("A", "station")
     # One place alone is no tie.
     one = metrics.line_capacity(stations[:1])
     assert (one["bottleneck"], one["bottleneck_kind"]) == ("A", "station")

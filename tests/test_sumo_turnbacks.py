@@ -84,7 +84,11 @@ def test_static_convoys_turn_back_train_by_train_and_form_again(tmp_path):
     assert {p["turnback"] for p in t["places"]} == {"pE", "pW"}
     turns = pd.read_csv(tmp_path / "vc" / "turnbacks.csv").groupby("turnback").size()
     assert (turns["pE"], turns["pW"]) == (12, 6)
-    assert s["line_capacity"]["bottleneck_kind"] in ("station", "turnback")
+    # Below capacity every place runs at the timetable's rate: no place binds, the tie says so.
+    cap = s["line_capacity"]
+    assert (cap["bottleneck"], cap["bottleneck_kind"]) == (None, "insertion")
+    platforms = {st["station"] for st in s["stations"]}
+    assert platforms <= set(cap["tied"]) <= platforms | {"pE", "pW"}  # (of the reliable ones)
     events = pd.read_csv(tmp_path / "vc" / "couplings.csv")
     for _, g in events.groupby("follower"):
         # released, formed again behind the same predecessor, three times, in that order

@@ -773,7 +773,7 @@ MUTANTS = [
            "a follower at rest in the stopping law's holding band never arrives (held for good)",
            tests=("tests/test_mutation_kills_units.py",)),
     Mutant("all-tied-names-a-place", "analysis/metrics.py",
-           "everywhere = len(tied) > 1 and len(tied) == len(pool)",
+           "everywhere = not saturated and len(tied) > 1 and len(tied) == len(pool)",
            "everywhere = False",
            "a line whose places all tie names one of them as its bottleneck",
            tests=("tests/test_metrics.py",)),

@@ -150,7 +150,7 @@ def measure(run_dir: Path, mode: str, min_passes: int, warmup_s: float | None = 
         # Each reversal a pass of its pocket, in the same window as the stations.
         reversals = read_table(run_dir, "turnbacks", partial=False)
         turnbacks = metrics.turnback_summary(reversals, convoy_of, warm, min_passes)
-    cap = metrics.line_capacity(stations, turnbacks)
+    cap = metrics.line_capacity(stations, turnbacks, saturated=True)
     places = [dict(st, kind="station") for st in stations]
     if turnbacks:
         # Route order: a turnback before the first station whose first pass comes after its
@@ -284,7 +284,9 @@ def run_job(
         # leaves out the merge's conflicts.
         from analysis import metrics
 
-        cap = metrics.line_capacity([st for st in stations if st["station"] in trunk])
+        cap = metrics.line_capacity(
+            [st for st in stations if st["station"] in trunk], saturated=True
+        )
         table = table[table["station"].isin(trunk)]
         note = f"trunk {'/'.join(trunk)}; theory of one route (merge conflicts not modelled)"
     if summary.get("ended") == "deadlock":
