@@ -236,6 +236,65 @@ def test_a_convoy_turns_back_as_one_in_a_pocket_that_holds_it(tmp_path):
         assert rate >= sumo_rates[sid] - 1.0, (sid, rate, sumo_rates[sid])
 
 
+@pytest.mark.parametrize("policy", ["convoy", "train"])
+def test_a_platform_turnback_keeps_the_dwell_and_reverses_every_convoy(tmp_path, policy):
+    """A platform turnback: each pocket is a terminal's platform too (``T_E``, ``T_W``), so a
+    train dwells where it reverses. Convoys of 3, 2 and 1, two round trips. Under
+    ``"convoy"`` the leader dwells at the platform and the convoy stands behind it; no train
+    reverses before the leader's dwell is over, then the convoy leaves in reversed order.
+    (Before: the last train in reversed at once and left, the leader's dwell was ended by
+    the listener as if it were its waiting stop, and the leader then stood at that stop for
+    good: a deadlock.) Under ``"train"`` each follower is released and couples again, but
+    late: it waits for the platform while its leader dwells there, comes out ~1 km behind,
+    one call behind it, and couples again only after the next turnback (6 releases and 6
+    couplings, not one of each a turnback), dwelling as one with a predecessor that has
+    left: 18 of its 138 stops are not made (docs/coupling.md, not handled yet). Every
+    platform at SUMO's own rate within 1 train/h."""
+    folder = _line(tmp_path, "line", groups=(3, 2, 1), headway_s=360.0, policy=policy,
+                   terminal_platforms=True)  # fmt: skip
+    s = _run(folder, tmp_path / "vc")
+    alone = _run(folder, tmp_path / "alone", vc=False)
+    _assert_safe(s)
+    t = s["turnbacks"]
+    assert t["reversals"] == 18
+    if policy == "convoy":
+        assert (t["convoy_turnbacks"], t["reversed_couplings"], t["releases"]) == (6, 9, 0)
+        import xml.etree.ElementTree as ET
+
+        dwells = [
+            (st.get("id"), st.get("busStop"), float(st.get("started")), float(st.get("ended")))
+            for st in ET.parse(tmp_path / "vc" / "sumo" / "stops.xml").getroot()
+            if st.get("busStop") in ("T_E", "T_W")
+        ]
+        reversals = pd.read_csv(tmp_path / "vc" / "turnbacks.csv")
+        # Each convoy's leader (SUMO drives it) makes each of its 3 terminal calls.
+        assert len(dwells) == 9, dwells
+        for vid, stop, start, end in dwells:
+            assert end - start == pytest.approx(30.0, abs=0.15), (vid, stop, start, end)
+            group = vid.rpartition(".")[0]
+            pocket = {"T_E": "pE", "T_W": "pW"}[stop]
+            turn = reversals[
+                reversals["train"].str.startswith(group + ".")
+                & (reversals["turnback"] == pocket)
+                & reversals["time"].between(start - 200.0, end + 200.0)
+            ]
+            # Every train of the convoy reverses there, and none before the dwell is over.
+            assert len(turn) == {"c00": 3, "c01": 2, "c02": 1}[group], (vid, turn)
+            assert (turn["time"] >= end).all(), (vid, stop, end, turn)
+    else:
+        assert t["releases"] == t["recoupled"] == 6
+    stops = pd.read_csv(tmp_path / "vc" / "stations.csv")
+    alone_stops = pd.read_csv(tmp_path / "alone" / "stations.csv")
+    # SUMO alone makes every timetabled stop, the terminals' included (6 trains, 23 calls
+    # each).
+    assert len(alone_stops) == 138 and {"T_E", "T_W"} <= set(alone_stops["station"])
+    if policy == "convoy":  # ... and so does VC
+        assert len(stops) == len(alone_stops)
+    vc_rates, sumo_rates = _rates(s), _rates(alone)
+    for sid, rate in vc_rates.items():
+        assert abs(rate - sumo_rates[sid]) <= 1.0, (sid, rate, sumo_rates[sid])
+
+
 def test_a_convoy_waits_in_the_pocket_for_its_last_train_held_back_by_a_late_link(tmp_path):
     """``"convoy"``: every packet on c02.1 -> c02.2 1 s late (beyond tau_max) while the convoy
     of 3 runs to the east pocket. c02.2 falls ~340 m behind; c02.1 waits in the pocket (SUMO's,

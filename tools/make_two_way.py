@@ -122,6 +122,7 @@ def write_two_way(
     dwells_s: list[float] | None = None,
     names: list[str] | None = None,
     crossover_m: float = 100.0,
+    terminal_platforms: bool = False,
 ) -> Path:
     """The line in ``out_dir``; returns it. ``station_x``: the eastbound platforms' far ends
     [m] (default: one every ``spacing_m``, from spacing_m / 2); ``zones``: (x0, x1, speed
@@ -130,7 +131,10 @@ def write_two_way(
     trip * cycle_s (SUMO ``until``), so that it leaves S01_E on time; ``name``:
     the files' stem; ``dwells_s``: the dwell at each station [s] (both directions; default
     ``dwell_s`` everywhere); ``names``: the stations' names; ``crossover_m``: the track from
-    each main track's end to its pocket [m]. Each group departs standing at S01_E, fronts
+    each main track's end to its pocket [m]; ``terminal_platforms``: each pocket is a
+    terminal's platform too (``T_E`` on ``pE``, ``T_W`` on ``pW``, ending 10 m before the
+    buffer): a platform turnback, a stop where the train reverses, reached from one main
+    track and left to the other over the crossover. Each group departs standing at S01_E, fronts
     110 m apart. A layout it cannot draw (platforms that do not fit between stations, static
     convoys without a group of two) raises ValueError."""
     out = Path(out_dir)
@@ -213,12 +217,32 @@ def write_two_way(
             f'    <trainStop id="{sid}" name="{station}" lane="{edge}_0" '
             f'startPos="{edge_m - 10 - platform_m:g}" endPos="{edge_m - 10:g}"/>\n'
         )
+    if terminal_platforms:
+        if pocket_m < platform_m + 10.0:
+            raise ValueError(
+                f"pocket {pocket_m:g} m: a terminal platform ({platform_m:g} m, for the "
+                f"longest group) and 10 m to the buffer need {platform_m + 10:g} m"
+            )
+        for sid, edge in (("T_E", "pE"), ("T_W", "pW")):
+            end_m = lengths[edge] - 10
+            add.append(
+                f'    <trainStop id="{sid}" name="{sid}" lane="{edge}_0" '
+                f'startPos="{end_m - platform_m:g}" endPos="{end_m:g}"/>\n'
+            )
     (out / f"{name}.add.xml").write_text(HEAD + "<additional>\n" + "".join(add) + "</additional>\n")
     round_trip = east_edges + ["pE", "-pE"] + west_edges + ["pW", "-pW"]
     east_stops = [s for s, _, _ in platforms if s.endswith("_E")]
     west_stops = [s for s, _, _ in platforms if s.endswith("_W")][::-1]
     dwells_s = dwells_s or [dwell_s] * len(station_x)
     dwell = {sid: dwells_s[int(sid[1:3]) - 1] for sid, _, _ in platforms}
+    dwell.update(T_E=dwell_s, T_W=dwell_s)
+    # A trip's calls: out, the east terminal, back, the west terminal (not after the last
+    # trip: its route ends on the west main track).
+    calls = [
+        [*east_stops, *(["T_E"] if terminal_platforms else [])]
+        + [*west_stops, *(["T_W"] if terminal_platforms and trip + 1 < trips else [])]
+        for trip in range(trips)
+    ]
     first = platforms[0][1]  # the edge of S01_E: groups depart standing at its platform
     vehicles, convoys = [], []
     for g, size in enumerate(groups):
@@ -242,7 +266,7 @@ def write_two_way(
             body = "".join(
                 f'        <stop busStop="{s}" duration="{dwell[s]:g}"{_until(s, trip)}/>\n'
                 for trip in range(trips)
-                for s in east_stops + west_stops
+                for s in calls[trip]
             )
             vehicles.append(
                 f'    <vehicle id="{vid}" type="metro" depart="{t0:g}" departPos="{pos:g}" '
@@ -384,6 +408,7 @@ def main(argv: list[str]) -> int:
     p.add_argument("--policy", default="train")
     p.add_argument("--dynamic", action="store_true")
     p.add_argument("--crossover", type=float, default=100.0)
+    p.add_argument("--terminal-platforms", action="store_true")
     p.add_argument(
         "--metro-line", action="store_true", help="the flagship, sumo_scenarios/metro_line"
     )
@@ -395,6 +420,7 @@ def main(argv: list[str]) -> int:
         write_two_way(
             a.dir, a.stations, a.spacing, a.pocket, tuple(a.groups), a.headway, a.trips,
             policy=a.policy, dynamic=a.dynamic, crossover_m=a.crossover,
+            terminal_platforms=a.terminal_platforms,
         )
     )  # fmt: skip
     return 0

@@ -522,8 +522,8 @@ MUTANTS = [
            tests=("tests/test_sumo_turnbacks.py",)),
     # Turnbacks: the "convoy" policy.
     Mutant("convoy-reverses-as-it-arrives", "vc_traci/sumo/turnback.py",
-           "            if pos < length or self._coupled_behind(f) is None:\n"
-           "                continue",
+           "            if pos < length:\n"
+           "                continue  # not wholly on it yet",
            "            if True:\n                continue",
            "followers reverse as they arrive in the pocket (SUMO then holds them in the wrong "
            "order on the lane)",
@@ -777,6 +777,19 @@ MUTANTS = [
            "everywhere = False",
            "a line whose places all tie names one of them as its bottleneck",
            tests=("tests/test_metrics.py",)),
+    Mutant("last-in-ignores-the-leaders-dwell", "vc_traci/sumo/turnback.py",
+           "if last and self._leader_waits(p):",
+           "if last:",
+           "the last train in reverses and leads out while its leader still dwells",
+           tests=("tests/test_sumo_turnbacks.py",)),
+    Mutant("dwell-lost-at-a-reversal", "vc_traci/sumo/recorder.py",
+           "            self._end_dwells_beyond(beyond, t)\n"
+           "            self._next = self._next + beyond\n"
+           "            self._gather()\n\n    def _sample",
+           "            self._next = self._next + beyond\n"
+           "            self._gather()\n\n    def _sample",
+           "a dwell that ends in a reversal (a platform turnback) is not recorded",
+           tests=("tests/test_sumo_turnbacks.py",)),
 ]
 # fmt: on
 

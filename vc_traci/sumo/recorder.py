@@ -284,10 +284,27 @@ class RunRecorder:
                 dx = pos[i] - self._prev_pos[i]
                 frac = (line[i] - self._prev_pos[i]) / dx if dx > 0 else 1.0
                 self.passes.append((self._sid[i, k[i]], self._ids[i], t - vc.dt_s * (1.0 - frac)))
+            self._end_dwells_beyond(beyond, t)
             # A vehicle inserted beyond a station moves on without a pass.
             self._next = self._next + beyond
             self._gather()
         self._prev_pos = pos
+
+    def _end_dwells_beyond(self, beyond: np.ndarray, t: float) -> None:
+        """A train still dwelling once its front is beyond the platform has reversed where it
+        stood (its front and rear swap: a platform turnback; SUMO reverses a train once its
+        stop is over): its dwell ends now, or when it began to move."""
+        for i in np.flatnonzero(beyond & ~np.isnan(self._dwell_since)).tolist():
+            moved = self._moving_since[i]
+            self.stops.append(
+                (
+                    self._sid[i, self._k[i]],
+                    self._ids[i],
+                    float(self._dwell_since[i]),
+                    float(moved if moved == moved else t),
+                )
+            )
+            self._dwell_since[i] = self._moving_since[i] = np.nan
 
     def _stations_compiled(self, t: float, n: int) -> None:
         """:meth:`_stations` through :func:`vc_traci.sumo.kernels.station_step`."""
@@ -327,6 +344,7 @@ class RunRecorder:
             self.passes.append((self._sid[i, k[i]], self._ids[i], float(times[2, i])))
         beyond = (flags & rk.BEYOND) != 0
         if beyond.any():
+            self._end_dwells_beyond(beyond, t)
             self._next = self._next + beyond
             self._gather()
 

@@ -10,14 +10,17 @@ reverse last-in first:
 
 1. The leader (SUMO drives it) is given a stop ``POCKET_END_M`` short of the track's end, to
    be ended by the listener, so that the whole convoy fits behind it (``vc_traci.config``
-   checks that it does).
+   checks that it does). A stop of its own on that track (a terminal platform: a platform
+   turnback) comes first: SUMO makes its dwell there, then it runs on to the waiting stop.
 2. Each follower with a follower of its own still to come closes up behind its predecessor
    under the controller. Where it is about to stand (below ``BLOCK_BELOW_MPS``) it is released
    to SUMO with a stop d0 + ``BLOCK_MARGIN_M`` short of its predecessor's rear, to be ended by
    the listener: it *waits*.
 3. The last train in stands and SUMO reverses it: it is released and leads out. The train it
    stood behind has its stop ended, SUMO reverses it, and it couples behind the one that
-   reversed before it; and so on to the leader.
+   reversed before it; and so on to the leader. Until the leader stands at its waiting stop
+   (its dwell at a terminal platform made) the last train in waits too: the convoy dwells
+   as one, and no train's stop is ended before the leader's dwell is over.
 
 A waiting train whose follower will not come (released, removed) leads out the same way. Every
 step is logged in ``coupling_events``.
@@ -53,6 +56,7 @@ class ConvoyTurnbacks:
         # once reversed (None: it leads out).
         self.resumed: dict[str, str | None] = {}
         self._stop_for: dict[str, int] = {}  # leader -> route index its pocket stop is for
+        self.last_in: set[str] = set()  # last trains in, waiting for their leader's dwell
         self.convoys_turned = 0  # convoys that turned back as one
         self._next_check = 0.0
 
@@ -170,19 +174,56 @@ class ConvoyTurnbacks:
                 continue
             length = fleet.train_of[f].length_m
             pos = readings.lane_pos(i)
-            if pos < length or self._coupled_behind(f) is None:
-                continue  # not wholly on it yet, or the last in: SUMO reverses it
+            if pos < length:
+                continue  # not wholly on it yet
+            last = self._coupled_behind(f) is None
+            if last and self._leader_waits(p):
+                continue  # the last in, the leader's dwell made: SUMO reverses it
+            # (The last in, its leader still dwelling at a terminal platform: it waits too.)
             # Closed up to d0 + BLOCK_MARGIN_M behind a predecessor that stands (SUMO drives
             # the last metres to the stop): the convoy stands packed, as the load check has it.
             p_rear = readings.lane_pos(fleet.row_of[p]) - fleet.train_of_id(p).length_m
             at = max(p_rear - d0 - BLOCK_MARGIN_M, pos + 0.01)
-            self.vc.coupling.release(f, WAIT_REASON)
+            self.vc.coupling.release(f, LEAD_REASON if last else WAIT_REASON)
             try:
                 api.vehicle.insertStop(f, 0, edge, at, 0, WAIT_S)
             except api.TraCIException as err:
                 _log.warning("%s: cannot wait on %s: %s", f, edge, err)
+            self._drop_own_stops_on(f, edge)
             self.stood_behind[f], self.edge_of[f] = p, edge
-            todo.append(f)
+            if last:
+                self.last_in.add(f)
+            else:
+                todo.append(f)
+
+    def _drop_own_stops_on(self, v: str, edge: str) -> None:
+        """A train that waits on the track it reverses on dwells there as its convoy does: its
+        own calls there (a terminal platform, given back at its release) go, or SUMO would
+        run it on to them instead of reversing it once its waiting stop is ended."""
+        api = self.vc.api
+        stops = api.vehicle.getStops(v)
+        for k in range(len(stops) - 1, 0, -1):
+            if stops[k].lane.rpartition("_")[0] == edge and stops[k].duration < 0.5 * WAIT_S:
+                try:
+                    api.vehicle.replaceStop(v, k, "")
+                except api.TraCIException as err:
+                    _log.warning("%s: its stop on %s not dropped: %s", v, edge, err)
+
+    def _leader_waits(self, v: str) -> bool:
+        """Does the leader of the trains waiting ahead of ``v`` (itself, if it led in) stand
+        at its waiting stop, its own stops on the track made? A leader gone counts as so."""
+        head, seen = v, {v}
+        while self.stood_behind.get(head) is not None and self.stood_behind[head] not in seen:
+            head = self.stood_behind[head]
+            seen.add(head)
+        api = self.vc.api
+        if head not in self.vc.fleet.row_of:
+            return True
+        if not api.vehicle.isStopped(head):
+            return False
+        stops = api.vehicle.getStops(head, 1)
+        # (SUMO reports a current stop's duration as what is left of it.)
+        return bool(stops) and stops[0].duration >= 0.5 * WAIT_S
 
     def _check_waiting(self) -> None:
         """A waiting train whose follower will not come (released, removed) leads out what
@@ -191,9 +232,15 @@ class ConvoyTurnbacks:
         for v in [v for v in self.stood_behind if v not in fleet.row_of]:
             del self.stood_behind[v]
             self.resumed.pop(v, None)
+            self.last_in.discard(v)
         behind_some = set(self.stood_behind.values())
         for v in list(self.stood_behind):
             if v in behind_some or v in self.resumed or not self.vc.api.vehicle.isStopped(v):
+                continue
+            if v in self.last_in:
+                if self._leader_waits(v):  # the convoy's dwell is over: the turnback begins
+                    self.last_in.discard(v)
+                    self._resume(v, None)
                 continue
             if self._coupled_to(v) is None:
                 if self._others_coming_in(v):
@@ -229,19 +276,25 @@ class ConvoyTurnbacks:
             if r is None or self._stop_for.get(p) == r or not self.reverses_at(f, p, r):
                 continue
             info, index = fleet.route_info[p], api.vehicle.getRouteIndex(p)
-            nxt = api.vehicle.getStops(p, 1)
-            if nxt:
-                edge = nxt[0].lane.rpartition("_")[0]
+            stops = api.vehicle.getStops(p)
+            if stops:
+                first = stops[0].lane.rpartition("_")[0]
                 k = next(
-                    (k for k in range(index, len(info["edges"])) if info["edges"][k] == edge), None
+                    (k for k in range(index, len(info["edges"])) if info["edges"][k] == first),
+                    None,
                 )
                 if k is not None and k < r:
                     continue  # a stop of its own first
             edge = info["edges"][r]
-            length = api.lane.getLength(f"{edge}_0")
+            # Its own stops on the track (a terminal platform) first: the wait comes after.
+            own = 0
+            while own < len(stops) and stops[own].lane.rpartition("_")[0] == edge:
+                own += 1
+            at = api.lane.getLength(f"{edge}_0") - POCKET_END_M
+            at = max([at] + [stops[k].endPos for k in range(own)])
             self._stop_for[p] = r
             try:
-                api.vehicle.insertStop(p, 0, edge, length - POCKET_END_M, 0, WAIT_S)
+                api.vehicle.insertStop(p, own, edge, at, 0, WAIT_S)
             except api.TraCIException as err:
                 _log.warning("%s: no stop at the end of %s for its convoy: %s", p, edge, err)
                 continue
