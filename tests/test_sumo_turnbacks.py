@@ -236,6 +236,31 @@ def test_a_convoy_turns_back_as_one_in_a_pocket_that_holds_it(tmp_path):
         assert rate >= sumo_rates[sid] - 1.0, (sid, rate, sumo_rates[sid])
 
 
+def _no_reversal_before_the_leaders_dwell_ends(run: Path, sizes: dict[str, int]) -> None:
+    """Each convoy leader (SUMO drives it) makes each of its 3 terminal calls, 30 s; every
+    train of its convoy reverses there, none before that dwell is over."""
+    import xml.etree.ElementTree as ET
+
+    dwells = [
+        (st.get("id"), st.get("busStop"), float(st.get("started")), float(st.get("ended")))
+        for st in ET.parse(run / "sumo" / "stops.xml").getroot()
+        if st.get("busStop") in ("T_E", "T_W")
+    ]
+    reversals = pd.read_csv(run / "turnbacks.csv")
+    assert len(dwells) == 3 * len(sizes), dwells
+    for vid, stop, start, end in dwells:
+        assert end - start == pytest.approx(30.0, abs=0.15), (vid, stop, start, end)
+        group = vid.rpartition(".")[0]
+        pocket = {"T_E": "pE", "T_W": "pW"}[stop]
+        turn = reversals[
+            reversals["train"].str.startswith(group + ".")
+            & (reversals["turnback"] == pocket)
+            & reversals["time"].between(start - 200.0, end + 200.0)
+        ]
+        assert len(turn) == sizes[group], (vid, turn)
+        assert (turn["time"] >= end).all(), (vid, stop, end, turn)
+
+
 @pytest.mark.parametrize("policy", ["convoy", "train"])
 def test_a_platform_turnback_keeps_the_dwell_and_reverses_every_convoy(tmp_path, policy):
     """A platform turnback: each pocket is a terminal's platform too (``T_E``, ``T_W``), so a
@@ -259,28 +284,7 @@ def test_a_platform_turnback_keeps_the_dwell_and_reverses_every_convoy(tmp_path,
     assert t["reversals"] == 18
     if policy == "convoy":
         assert (t["convoy_turnbacks"], t["reversed_couplings"], t["releases"]) == (6, 9, 0)
-        import xml.etree.ElementTree as ET
-
-        dwells = [
-            (st.get("id"), st.get("busStop"), float(st.get("started")), float(st.get("ended")))
-            for st in ET.parse(tmp_path / "vc" / "sumo" / "stops.xml").getroot()
-            if st.get("busStop") in ("T_E", "T_W")
-        ]
-        reversals = pd.read_csv(tmp_path / "vc" / "turnbacks.csv")
-        # Each convoy's leader (SUMO drives it) makes each of its 3 terminal calls.
-        assert len(dwells) == 9, dwells
-        for vid, stop, start, end in dwells:
-            assert end - start == pytest.approx(30.0, abs=0.15), (vid, stop, start, end)
-            group = vid.rpartition(".")[0]
-            pocket = {"T_E": "pE", "T_W": "pW"}[stop]
-            turn = reversals[
-                reversals["train"].str.startswith(group + ".")
-                & (reversals["turnback"] == pocket)
-                & reversals["time"].between(start - 200.0, end + 200.0)
-            ]
-            # Every train of the convoy reverses there, and none before the dwell is over.
-            assert len(turn) == {"c00": 3, "c01": 2, "c02": 1}[group], (vid, turn)
-            assert (turn["time"] >= end).all(), (vid, stop, end, turn)
+        _no_reversal_before_the_leaders_dwell_ends(tmp_path / "vc", {"c00": 3, "c01": 2, "c02": 1})
     else:
         assert t["releases"] == t["recoupled"] == 6
     stops = pd.read_csv(tmp_path / "vc" / "stations.csv")
@@ -293,6 +297,24 @@ def test_a_platform_turnback_keeps_the_dwell_and_reverses_every_convoy(tmp_path,
     vc_rates, sumo_rates = _rates(s), _rates(alone)
     for sid, rate in vc_rates.items():
         assert abs(rate - sumo_rates[sid]) <= 1.0, (sid, rate, sumo_rates[sid])
+
+
+def test_a_follower_held_back_at_a_platform_turnback_does_not_reverse_before_its_leader(
+    tmp_path,
+):
+    """Every packet on c00.1 -> c00.2 3 s late from 450 s: c00.2 brakes and stands wholly in
+    the pocket while c00.1 is still running in, its leader still dwelling at T_E. SUMO
+    reverses any train standing there: it waits (found by a helper: c00.2 reversed at 456.7 s
+    and left alone, the leader's dwell ending at 485.7 s)."""
+    folder = _line(tmp_path, "line", groups=(3, 2, 1), headway_s=360.0, policy="convoy",
+                   terminal_platforms=True, pocket_m=353.0)  # fmt: skip
+    with (folder / "vc.toml").open("a") as fh:
+        fh.write('\n[[t2t.delays]]\nfollower = "c00.2"\nstart_s = 450.0\ntau_s = 3.0\n'
+                 "end_s = 1100.0\n")  # fmt: skip
+    s = _run(folder, tmp_path / "vc")
+    _assert_safe(s)
+    assert s["turnbacks"]["convoy_turnbacks"] == 6
+    _no_reversal_before_the_leaders_dwell_ends(tmp_path / "vc", {"c00": 3, "c01": 2, "c02": 1})
 
 
 def test_a_convoy_waits_in_the_pocket_for_its_last_train_held_back_by_a_late_link(tmp_path):

@@ -218,10 +218,13 @@ def write_two_way(
             f'startPos="{edge_m - 10 - platform_m:g}" endPos="{edge_m - 10:g}"/>\n'
         )
     if terminal_platforms:
-        if pocket_m < platform_m + 10.0:
+        # (netconvert's junction shapes take 1-3 m off each pocket: its track, not pocket_m.)
+        track_m = min(lengths["pE"], lengths["pW"])
+        if track_m < platform_m + 10.0:
             raise ValueError(
-                f"pocket {pocket_m:g} m: a terminal platform ({platform_m:g} m, for the "
-                f"longest group) and 10 m to the buffer need {platform_m + 10:g} m"
+                f"pocket {pocket_m:g} m (a {track_m:g} m track): a terminal platform "
+                f"({platform_m:g} m, for the longest group) and 10 m to the buffer need "
+                f"{platform_m + 10:g} m of track"
             )
         for sid, edge in (("T_E", "pE"), ("T_W", "pW")):
             end_m = lengths[edge] - 10

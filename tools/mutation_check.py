@@ -523,6 +523,7 @@ MUTANTS = [
     # Turnbacks: the "convoy" policy.
     Mutant("convoy-reverses-as-it-arrives", "vc_traci/sumo/turnback.py",
            "            if pos < length:\n"
+           "                todo.append((f, edge))\n"
            "                continue  # not wholly on it yet",
            "            if True:\n                continue",
            "followers reverse as they arrive in the pocket (SUMO then holds them in the wrong "
@@ -789,6 +790,12 @@ MUTANTS = [
            "            self._next = self._next + beyond\n"
            "            self._gather()\n\n    def _sample",
            "a dwell that ends in a reversal (a platform turnback) is not recorded",
+           tests=("tests/test_sumo_turnbacks.py",)),
+    Mutant("chain-stops-at-a-running-follower", "vc_traci/sumo/turnback.py",
+           "BLOCK_BELOW_MPS:\n                todo.append((f, edge))\n                continue",
+           "BLOCK_BELOW_MPS:\n                continue",
+           "a follower standing in the pocket behind one still running in is not held: SUMO "
+           "reverses it before its convoy",
            tests=("tests/test_sumo_turnbacks.py",)),
 ]
 # fmt: on

@@ -155,31 +155,37 @@ class ConvoyTurnbacks:
             _log.warning("%s: its stop on %s not ended: %s", v, self.edge_of.get(v), err)
 
     def _block_followers(self) -> None:
-        """A follower about to stand behind a waiting train, with a follower of its own still
-        to come: it waits (released to SUMO, at a stop d0 + BLOCK_MARGIN_M behind that
-        train)."""
+        """A follower about to stand on the track its convoy reverses on, with a follower of
+        its own still to come (or its leader's dwell there not over): it waits (released to
+        SUMO, at a stop d0 + BLOCK_MARGIN_M behind the train ahead of it)."""
         fleet, api, readings = self.vc.fleet, self.vc.api, self.vc.readings
         d0 = self.vc.scenario.controller.d0_m
-        # Only the followers of waiting trains (a worklist: one that starts to wait may have
-        # a follower about to stand too).
-        todo = [p for p in self.stood_behind if p not in self.resumed]
+        # Down each chain from its leader's pocket stop (a worklist), past the followers
+        # still running in: one held back (a late T2T link) may stand before the train ahead
+        # of it does, and SUMO reverses any train that stands wholly on that track.
+        todo = [(p, self.edge_of[p]) for p in self.stood_behind if p not in self.resumed]
+        seen: set[str] = set()
+        waited_for = set(self.stood_behind.values())
         while todo:
-            p = todo.pop()
+            p, edge = todo.pop()
             f = self._coupled_to(p)
-            if f is None or p not in fleet.row_of or f not in fleet.row_of:
+            if f is None or f in seen or p not in fleet.row_of or f not in fleet.row_of:
                 continue
+            seen.add(f)
             i = fleet.row_of[f]
-            edge = self.edge_of[p]
-            if readings.road(i) != edge or float(readings.speed[i]) >= BLOCK_BELOW_MPS:
-                continue
             length = fleet.train_of[f].length_m
             pos = readings.lane_pos(i)
+            if readings.road(i) != edge or float(readings.speed[i]) >= BLOCK_BELOW_MPS:
+                todo.append((f, edge))
+                continue
             if pos < length:
+                todo.append((f, edge))
                 continue  # not wholly on it yet
-            last = self._coupled_behind(f) is None
+            last = self._coupled_behind(f) is None and f not in waited_for
             if last and self._leader_waits(p):
                 continue  # the last in, the leader's dwell made: SUMO reverses it
-            # (The last in, its leader still dwelling at a terminal platform: it waits too.)
+            # (The last in, its leader still dwelling at a terminal platform or a train ahead
+            # of it still running in: it waits too.)
             # Closed up to d0 + BLOCK_MARGIN_M behind a predecessor that stands (SUMO drives
             # the last metres to the stop): the convoy stands packed, as the load check has it.
             p_rear = readings.lane_pos(fleet.row_of[p]) - fleet.train_of_id(p).length_m
@@ -191,10 +197,11 @@ class ConvoyTurnbacks:
                 _log.warning("%s: cannot wait on %s: %s", f, edge, err)
             self._drop_own_stops_on(f, edge)
             self.stood_behind[f], self.edge_of[f] = p, edge
+            waited_for.add(p)
             if last:
                 self.last_in.add(f)
             else:
-                todo.append(f)
+                todo.append((f, edge))
 
     def _drop_own_stops_on(self, v: str, edge: str) -> None:
         """A train that waits on the track it reverses on dwells there as its convoy does: its
@@ -210,17 +217,23 @@ class ConvoyTurnbacks:
                     _log.warning("%s: its stop on %s not dropped: %s", v, edge, err)
 
     def _leader_waits(self, v: str) -> bool:
-        """Does the leader of the trains waiting ahead of ``v`` (itself, if it led in) stand
-        at its waiting stop, its own stops on the track made? A leader gone counts as so."""
+        """Do ``v`` and every train ahead of it on the track stand there waiting, and their
+        leader at its waiting stop, its own stops on the track made (a terminal platform's
+        dwell)? A train gone counts as waiting."""
+        api, row_of = self.vc.api, self.vc.fleet.row_of
         head, seen = v, {v}
-        while self.stood_behind.get(head) is not None and self.stood_behind[head] not in seen:
-            head = self.stood_behind[head]
-            seen.add(head)
-        api = self.vc.api
-        if head not in self.vc.fleet.row_of:
-            return True
-        if not api.vehicle.isStopped(head):
-            return False
+        while True:
+            if head not in row_of:
+                return True
+            if head not in self.stood_behind or not api.vehicle.isStopped(head):
+                return False  # still running in
+            ahead = self.stood_behind[head]
+            if ahead is None:
+                break
+            if ahead in seen:
+                return False
+            seen.add(ahead)
+            head = ahead
         stops = api.vehicle.getStops(head, 1)
         # (SUMO reports a current stop's duration as what is left of it.)
         return bool(stops) and stops[0].duration >= 0.5 * WAIT_S
