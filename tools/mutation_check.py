@@ -522,10 +522,8 @@ MUTANTS = [
            tests=("tests/test_sumo_turnbacks.py",)),
     # Turnbacks: the "convoy" policy.
     Mutant("convoy-reverses-as-it-arrives", "vc_traci/sumo/turnback.py",
-           "            if pos < length:\n"
-           "                todo.append((f, edge))\n"
-           "                continue  # not wholly on it yet",
-           "            if True:\n                continue",
+           "            if (\n                readings.road(i) != edge",
+           "            if True or (\n                readings.road(i) != edge",
            "followers reverse as they arrive in the pocket (SUMO then holds them in the wrong "
            "order on the lane)",
            tests=("tests/test_sumo_turnbacks.py",)),
@@ -792,8 +790,9 @@ MUTANTS = [
            "a dwell that ends in a reversal (a platform turnback) is not recorded",
            tests=("tests/test_sumo_turnbacks.py",)),
     Mutant("chain-stops-at-a-running-follower", "vc_traci/sumo/turnback.py",
-           "BLOCK_BELOW_MPS:\n                todo.append((f, edge))\n                continue",
-           "BLOCK_BELOW_MPS:\n                continue",
+           "                todo.append((f, edge))  # (its own follower may stand first)\n"
+           "                continue",
+           "                continue",
            "a follower standing in the pocket behind one still running in is not held: SUMO "
            "reverses it before its convoy",
            tests=("tests/test_sumo_turnbacks.py",)),

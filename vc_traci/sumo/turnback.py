@@ -175,12 +175,13 @@ class ConvoyTurnbacks:
             i = fleet.row_of[f]
             length = fleet.train_of[f].length_m
             pos = readings.lane_pos(i)
-            if readings.road(i) != edge or float(readings.speed[i]) >= BLOCK_BELOW_MPS:
-                todo.append((f, edge))
+            if (
+                readings.road(i) != edge
+                or float(readings.speed[i]) >= BLOCK_BELOW_MPS
+                or pos < length  # not wholly on it yet
+            ):
+                todo.append((f, edge))  # (its own follower may stand first)
                 continue
-            if pos < length:
-                todo.append((f, edge))
-                continue  # not wholly on it yet
             last = self._coupled_behind(f) is None and f not in waited_for
             if last and self._leader_waits(p):
                 continue  # the last in, the leader's dwell made: SUMO reverses it
