@@ -625,25 +625,24 @@ def format_summary(summary: dict) -> str:
             f"{tb['releases']}, coupled again {tb['recoupled']}"
         )
     cap = summary["line_capacity"]
-    rates = (
-        f"{cap['trains_per_h']:.1f} trains/h, {cap['convoys_per_h']:.1f} convoys/h "
-        f"({cap['passes']} passes in {cap['window_s']:.0f} s after a "
-        f"{summary['warmup_s']:.0f} s warm-up; rates count whole convoy cycles)"
-        if cap["trains_per_h"] is not None
-        else ""
-    )
-    tied = len(cap.get("tied") or [])
-    if cap["bottleneck"] is not None:
-        kind = cap.get("bottleneck_kind") or "station"
-        ties = f"; {tied} places tie: {', '.join(cap['tied'])}" if tied > 1 else ""
-        lines.append(f"bottleneck {cap['bottleneck']} ({kind}{ties}): {rates}")
-    elif cap["trains_per_h"] is not None:
-        lines.append(
-            f"bottleneck: none on the line (all {tied} places tie: it runs at the rate its "
-            f"trains are put on it): {rates}"
-        )
-    else:
+    if cap["trains_per_h"] is None:
         lines.append("bottleneck: none (no station has a rate from enough passes)")
+    else:
+        rates = (
+            f"{cap['trains_per_h']:.1f} trains/h, {cap['convoys_per_h']:.1f} convoys/h "
+            f"({cap['passes']} passes in {cap['window_s']:.0f} s after a "
+            f"{summary['warmup_s']:.0f} s warm-up; rates count whole convoy cycles)"
+        )
+        tied = cap.get("tied") or []
+        if cap["bottleneck"] is not None:
+            kind = cap.get("bottleneck_kind") or "station"
+            ties = f"; {len(tied)} places tie: {', '.join(tied)}" if len(tied) > 1 else ""
+            lines.append(f"bottleneck {cap['bottleneck']} ({kind}{ties}): {rates}")
+        else:
+            lines.append(
+                f"bottleneck: none on the line (all {len(tied)} places tie: it runs at the "
+                f"rate its trains are put on it): {rates}"
+            )
     mode, signalling = summary["mode"], summary.get("signalling")
     if mode == "virtual_coupling":
         m = summary["min_rbd_margin_m"]

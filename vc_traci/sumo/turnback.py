@@ -41,6 +41,12 @@ LEAD_REASON = "turned back last: leads its convoy out"
 REFORM_REASON = "convoy turned back as one"
 
 
+def _is_waiting(stop) -> bool:
+    """Is this SUMO stop (``getStops``) a waiting stop of ours? (SUMO reports a current
+    stop's duration as what is left of it.)"""
+    return stop.duration >= 0.5 * WAIT_S
+
+
 class ConvoyTurnbacks:
     """Pocket stops, waiting trains, and convoys formed again in reversed order."""
 
@@ -211,7 +217,7 @@ class ConvoyTurnbacks:
         api = self.vc.api
         stops = api.vehicle.getStops(v)
         for k in range(len(stops) - 1, 0, -1):
-            if stops[k].lane.rpartition("_")[0] == edge and stops[k].duration < 0.5 * WAIT_S:
+            if stops[k].lane.rpartition("_")[0] == edge and not _is_waiting(stops[k]):
                 try:
                     api.vehicle.replaceStop(v, k, "")
                 except api.TraCIException as err:
@@ -236,8 +242,7 @@ class ConvoyTurnbacks:
             seen.add(ahead)
             head = ahead
         stops = api.vehicle.getStops(head, 1)
-        # (SUMO reports a current stop's duration as what is left of it.)
-        return bool(stops) and stops[0].duration >= 0.5 * WAIT_S
+        return bool(stops) and _is_waiting(stops[0])
 
     def _check_waiting(self) -> None:
         """A waiting train whose follower will not come (released, removed) leads out what
