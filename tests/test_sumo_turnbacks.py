@@ -269,12 +269,12 @@ def test_a_platform_turnback_keeps_the_dwell_and_reverses_every_convoy(tmp_path,
     reverses before the leader's dwell is over, then the convoy leaves in reversed order.
     (Before: the last train in reversed at once and left, the leader's dwell was ended by
     the listener as if it were its waiting stop, and the leader then stood at that stop for
-    good: a deadlock.) Under ``"train"`` each follower is released and couples again, but
-    late: it waits for the platform while its leader dwells there, comes out ~1 km behind,
-    one call behind it, and couples again only after the next turnback (6 releases and 6
-    couplings, not one of each a turnback), dwelling as one with a predecessor that has
-    left: 18 of its 138 stops are not made (docs/coupling.md, not handled yet). Every
-    platform at SUMO's own rate within 1 train/h."""
+    good: a deadlock.) Under ``"train"`` each follower is released before each reversal and
+    couples again after it; the convoy closes up at the first platform after the turnback,
+    where its leader holds until the follower has made its own dwell there. (Before: a
+    follower came out of the platform turnback one call behind its leader, dwelt as one with
+    a leader that had left, and 18 of its 138 stops were not made; it coupled again only
+    after the next turnback.) Every stop is made under both policies."""
     folder = _line(tmp_path, "line", groups=(3, 2, 1), headway_s=360.0, policy=policy,
                    terminal_platforms=True)  # fmt: skip
     s = _run(folder, tmp_path / "vc")
@@ -285,18 +285,35 @@ def test_a_platform_turnback_keeps_the_dwell_and_reverses_every_convoy(tmp_path,
     if policy == "convoy":
         assert (t["convoy_turnbacks"], t["reversed_couplings"], t["releases"]) == (6, 9, 0)
         _no_reversal_before_the_leaders_dwell_ends(tmp_path / "vc", {"c00": 3, "c01": 2, "c02": 1})
-    else:
-        assert t["releases"] == t["recoupled"] == 6
+    else:  # after every turnback, each follower formed again and closed up
+        assert t["releases"] == t["recoupled"] == t["closed_up"] == 9
+        # ... coupled again as it leaves the turnback, before its first call after it
+        # (though its leader has made that call already)
+        events = pd.read_csv(tmp_path / "vc" / "couplings.csv")
+        formed = events[events["reason"] == "convoy formed again after the turnback"]
+        assert set(formed["edge"]) == {"-pE", "-pW"}, formed
     stops = pd.read_csv(tmp_path / "vc" / "stations.csv")
     alone_stops = pd.read_csv(tmp_path / "alone" / "stations.csv")
     # SUMO alone makes every timetabled stop, the terminals' included (6 trains, 23 calls
-    # each).
+    # each), and so does VC.
     assert len(alone_stops) == 138 and {"T_E", "T_W"} <= set(alone_stops["station"])
-    if policy == "convoy":  # ... and so does VC
-        assert len(stops) == len(alone_stops)
+    assert len(stops) == len(alone_stops)
     vc_rates, sumo_rates = _rates(s), _rates(alone)
-    for sid, rate in vc_rates.items():
-        assert abs(rate - sumo_rates[sid]) <= 1.0, (sid, rate, sumo_rates[sid])
+    if policy == "convoy":
+        for sid, rate in vc_rates.items():
+            assert abs(rate - sumo_rates[sid]) <= 1.0, (sid, rate, sumo_rates[sid])
+    else:
+        # Forming again costs time: the leader holds at the first platform after each
+        # turnback for one turnback headway a follower (no layover in this timetable), so
+        # the fleet circulates slower than SUMO alone's (measured: 20.2 against 21.2
+        # trains/h, T_E 18.1; docs/coupling.md).
+        assert t["leader_hold_s"] > 0
+        # Closed up, a convoy calls as one: mid-line its trains are 3-17 s apart. (At the
+        # first platform after a turnback they come in one turnback apart, and near the
+        # terminals a follower may wait at a signal for a train turning back.)
+        hw = pd.read_csv(tmp_path / "vc" / "headways.csv")
+        within = hw[(hw["kind"] == "within") & hw["station"].str.match(r"S0[234]_")]
+        assert within["headway_s"].max() < 30.0, within.sort_values("headway_s").tail()
 
 
 def test_a_follower_held_back_at_a_platform_turnback_does_not_reverse_before_its_leader(
@@ -398,3 +415,18 @@ def test_a_pocket_too_short_for_the_convoy_is_a_load_error(tmp_path, capsys):
     assert "convoys[0]" in err and "'c00.0', 'c00.1', 'c00.2'" in err, err
     assert "needs 323 m" in err and "'pE'" in err and "is 297.25 m" in err, err
     assert not out.exists() or not any(out.iterdir())
+
+
+def test_a_follower_late_for_a_short_shared_dwell_is_waited_for(tmp_path):
+    """Dwells of 5 s, convoys of 3: the third train comes to rest on the platform after its
+    leader's own dwell is over. The leader waits for it, and it gets its own dwell from its
+    own arrival. (Before: it dwelt as one with a leader that had left and ran through the
+    platform: 84 of 120 stops made, SUMO alone 120; found by a generated line.)"""
+    folder = _line(tmp_path, "line", groups=(3, 3), headway_s=150.0, dwell_s=5.0)
+    s = _run(folder, tmp_path / "vc")
+    alone = _run(folder, tmp_path / "alone", vc=False)
+    _assert_safe(s)
+    stops = pd.read_csv(tmp_path / "vc" / "stations.csv")
+    assert len(stops) == len(pd.read_csv(tmp_path / "alone" / "stations.csv")) == 120
+    assert stops["dwell"].min() >= 5.0 - 0.2, stops.sort_values("dwell").head()
+    assert alone["collisions"] == 0

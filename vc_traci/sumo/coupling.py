@@ -134,7 +134,9 @@ class Coupling:
             self.vc.fleet.predecessor_of[x] = y
             taken.add(y)
             reformed = self.reform.pop(x, None) is not None
-            if not reformed:  # a static convoy formed again dwells as one, as timetabled
+            if reformed:  # its own calls until it has closed up (``holds``)
+                self.vc.holds.add(x)
+            else:  # coupled dynamically: it keeps its own timetable
                 self.vc.plans.own_dwell.add(x)
             self.hand_over(x, float(self.vc.readings.position[i]))
             edge = self.vc.readings.road(i)

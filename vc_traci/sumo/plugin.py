@@ -19,6 +19,7 @@ Each step, after SUMO has moved, the listener runs its parts in a fixed order (`
    (``authority``) and route changes (``paths``) read with them;
 3. ``coupling`` (:mod:`.coupling`): dynamic couplings, releases; ``turnbacks``
    (:mod:`.turnback`): convoys that turn back as one (``coupling.turnback = "convoy"``);
+   ``holds`` (:mod:`.holds`): a convoy's leader holds at a platform for its trains;
 4. ``paths`` (:mod:`.paths`): predecessors in their followers' route frames, divergences;
 5. ``authority`` (:mod:`.authority`): red signals and trains ahead, the step's speed limit;
 6. the control step (:class:`vc_traci.control.follower_step.FollowerStep`): each predecessor's
@@ -54,6 +55,7 @@ from .authority import Authority
 from .coupling import COUPLING_COLUMNS, Coupling
 from .fleet import Fleet
 from .fused import FusedStep
+from .holds import ConvoyHolds
 from .moves import UserMoves
 from .paths import Paths
 from .rail_rules import INVALID, TELEPORT_OPTIONS
@@ -197,6 +199,7 @@ class VirtualCouplingListener(StepListener):
         self.coupling = Coupling(self)
         self.turnbacks = ConvoyTurnbacks(self)
         self.plans = StopPlans(self)
+        self.holds = ConvoyHolds(self)
         self.fused = FusedStep(self)
         self.fleet.rebuild()
 
@@ -211,6 +214,7 @@ class VirtualCouplingListener(StepListener):
         paths.note_routes(*routes)
         coupling.look_for_couplings()
         self.turnbacks.update()
+        self.holds.update()
         if not (self.control and fleet.followers):
             self.last_output = None
             self._resend.clear()

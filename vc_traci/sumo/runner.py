@@ -481,6 +481,10 @@ def _finish(
             "follower_reversals": int(reversals["train"].isin(scenario.predecessor).sum())
             if vc and scenario.coupling.mode != "dynamic"
             else None,
+            # "train": followers formed again that closed up at a station, and the time
+            # their leaders held there for them beyond their own dwells.
+            "closed_up": listener.holds.closed_up if vc else None,
+            "leader_hold_s": round(listener.holds.hold_s, 1) if vc else None,
             "places": turnbacks,
         },
         "convoys": {

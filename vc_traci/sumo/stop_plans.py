@@ -77,6 +77,7 @@ class StopPlans:
         """``f`` is no follower any more: its dwell rule and stopping state go."""
         self.own_dwell.discard(f)
         self.stop_state.pop(f, None)
+        self.vc.holds.forget(f)
 
     def on_followers(self) -> None:
         """The follower table changed: the stopping state follows it, where one is needed."""
@@ -146,6 +147,17 @@ class StopPlans:
         if not np.isfinite(until) or int(self.stops.next[j]) >= len(self.stop_ids.get(f, [])):
             return None
         return int(self.stops.next[j]), max(until - self.vc.time_s, 0.0)
+
+    def next_call(self, f: str) -> tuple[int, PlannedStop] | None:
+        """(index into its calls, the call) of the next call follower ``f`` makes under its
+        own stop plan (``sequential``, or ``own_dwell``), else None."""
+        if self.stops is None or f not in self._stop_followers:
+            return None
+        if self.vc.scenario.station_policy != "sequential" and f not in self.own_dwell:
+            return None
+        k = int(self.stops.next[self._stop_followers.index(f)])
+        calls = self.stop_ids.get(f, [])
+        return (k, calls[k]) if k < len(calls) else None
 
     def rebuild(self) -> None:
         if self.stops is not None:
