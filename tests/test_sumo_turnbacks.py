@@ -430,3 +430,41 @@ def test_a_follower_late_for_a_short_shared_dwell_is_waited_for(tmp_path):
     assert len(stops) == len(pd.read_csv(tmp_path / "alone" / "stations.csv")) == 120
     assert stops["dwell"].min() >= 5.0 - 0.2, stops.sort_values("dwell").head()
     assert alone["collisions"] == 0
+
+
+def _both_platforms_at_once(run: Path, a: str, b: str) -> int:
+    """How many dwells at platform ``a`` overlap in time with one at ``b``."""
+    stops = pd.read_csv(run / "stations.csv")
+    x, y = stops[stops["station"] == a], stops[stops["station"] == b]
+    return int(
+        (
+            (x["arrival"].to_numpy()[:, None] < y["departure"].to_numpy()[None, :])
+            & (y["arrival"].to_numpy()[None, :] < x["departure"].to_numpy()[:, None])
+        ).sum()
+    )
+
+
+@pytest.mark.parametrize("dynamic", [False, True], ids=["static_convoy", "dynamic_train"])
+def test_a_scissors_crossover_turns_trains_back_at_two_terminal_platforms(tmp_path, dynamic):
+    """Each end: two terminal platform tracks beyond a scissors crossover, 300 s terminal
+    dwells, groups of 2 every 200 s. Static convoys turn back as one (``"convoy"``), the
+    groups using the two platforms in turn; under dynamic coupling (``"train"``) the trains
+    of a group use them in turn. Both platforms are used at once, no train waits on the
+    scissors (the way into a platform is set from the scissors' entry signal: a train that
+    waited at the platform's own signal fouled the diamond, and a train crossing it ran into
+    it), and every timetabled stop is made."""
+    folder = _line(tmp_path, "line", groups=(2, 2, 2, 2), headway_s=200.0, scissors=True,
+                   terminal_dwell_s=300.0, pocket_m=400.0, dynamic=dynamic,
+                   policy="train" if dynamic else "convoy")  # fmt: skip
+    s = _run(folder, tmp_path / "vc")
+    _assert_safe(s)
+    stops = pd.read_csv(tmp_path / "vc" / "stations.csv")
+    assert len(stops) == 8 * 23  # 8 trains, 23 calls each
+    assert {"T_E1", "T_E2", "T_W1", "T_W2"} <= set(stops["station"])
+    assert _both_platforms_at_once(tmp_path / "vc", "T_E1", "T_E2") > 0
+    t = s["turnbacks"]
+    assert t["reversals"] == 24
+    if dynamic:
+        assert s["couplings"] > 0
+    else:
+        assert (t["convoy_turnbacks"], t["reversed_couplings"]) == (12, 12)

@@ -31,6 +31,7 @@ from make_merge import HEAD, LINE_SPEED, VTYPE  # noqa: E402  (the same metro vT
 
 TURNOUT_SPEED = 11.11  # crossovers and pockets [m/s]
 TRACK_GAP_M = 20.0
+SCISSORS_M = 100.0  # a scissors crossover's length [m]
 LAYOVER_LEAD_S = 150.0  # from leaving S01_W to leaving S01_E: the west turnback and a dwell
 
 
@@ -54,17 +55,64 @@ def _track(name: str, points: list[tuple[float, str, str]], zones) -> tuple[list
     return nodes, edges, ends_at
 
 
+def _scissors(end: str, x_m: float, sign: int, y_in: float, y_out: float, pocket_m: float):
+    """A scissors crossover and two terminal platform tracks beyond it, at the ``end`` ("E",
+    "W") where the main tracks end at ``x_m``, the line running on towards ``sign``: trains
+    come in on the track at ``y_in`` and leave on the one at ``y_out``. Returns nodes, edges
+    and, per platform track (``p{end}1`` on the incoming side, ``p{end}2``), its route from
+    the last incoming edge's end to the first outgoing edge's start. (A diamond at its
+    middle, a signal at its entry and at each platform track's exit.)"""
+    a_in, a_out, c = f"J{end}i", f"J{end}o", f"J{end}c"
+    b_in, b_out = f"B{end}1", f"B{end}2"
+    x_b = x_m + sign * SCISSORS_M
+    nodes = [
+        (b_in, x_b, y_in, "rail_signal"),
+        (b_out, x_b, y_out, "rail_signal"),
+        (c, x_m + sign * SCISSORS_M / 2, (y_in + y_out) / 2, "priority"),
+        (f"P{end}1", x_b + sign * pocket_m, y_in, "dead_end"),
+        (f"P{end}2", x_b + sign * pocket_m, y_out, "dead_end"),
+    ]
+    v = TURNOUT_SPEED
+    x = f"x{end}"
+    edges = [
+        (f"{x}_in", a_in, b_in, v),  # straight on into platform track 1
+        (f"{x}_out", b_out, a_out, v),  # straight out of platform track 2
+        (f"{x}_ic", a_in, c, v),  # across into platform track 2
+        (f"{x}_co", c, b_out, v),
+        (f"{x}_bc", b_in, c, v),  # across out of platform track 1
+        (f"{x}_ca", c, a_out, v),
+        (f"p{end}1", b_in, f"P{end}1", v),
+        (f"-p{end}1", f"P{end}1", b_in, v),
+        (f"p{end}2", b_out, f"P{end}2", v),
+        (f"-p{end}2", f"P{end}2", b_out, v),
+    ]
+    routes = {
+        f"p{end}1": [f"{x}_in", f"p{end}1", f"-p{end}1", f"{x}_bc", f"{x}_ca"],
+        f"p{end}2": [f"{x}_ic", f"{x}_co", f"p{end}2", f"-p{end}2", f"{x}_out"],
+    }
+    return nodes, edges, routes
+
+
 def _network(
-    station_x, length_m: float, pocket_m: float, platform_m: float, zones=(), crossover_m=100.0
+    station_x,
+    length_m: float,
+    pocket_m: float,
+    platform_m: float,
+    zones=(),
+    crossover_m=100.0,
+    scissors: bool = False,
 ):
     """Nodes (id, x, y, type), edges (id, from, to, speed) and platforms (stop id, edge,
     station name) of the line: a station node (its exit signal) at each platform's far end, a
-    block signal halfway to the next station, nodes where a speed zone begins and ends."""
+    block signal halfway to the next station, nodes where a speed zone begins and ends; with
+    ``scissors``, the routes through each end's scissors (``_scissors``)."""
     n = len(station_x)
     y_w = TRACK_GAP_M
-    # Each main track begins and ends 100 m from its crossover to the pocket (a signal).
-    east = [(-crossover_m, "JW", "rail_signal"), (0.0, "eh", "rail_signal")]
-    west = [(length_m + crossover_m, "JE", "rail_signal"), (length_m, "wh", "rail_signal")]
+    # Each main track begins and ends 100 m from its crossover to the pocket (a signal), or
+    # at its scissors (the main tracks' own nodes there).
+    jw_e, jw_w, je_e, je_w = ("JWo", "JWi", "JEi", "JEo") if scissors else ("JW",) * 2 + ("JE",) * 2
+    east = [(-crossover_m, jw_e, "rail_signal"), (0.0, "eh", "rail_signal")]
+    west = [(length_m + crossover_m, je_w, "rail_signal"), (length_m, "wh", "rail_signal")]
     w_station = [x - platform_m - 20.0 for x in station_x]  # westbound platform ends
     reach = platform_m + 30.0  # a platform's edge: the platform, 10 m to its signal, 20 m run-in
     for k, x in enumerate(station_x):
@@ -79,28 +127,47 @@ def _network(
     for i, (x0, x1, _) in enumerate(zones):
         east += [(x0, f"ez{i}a", "priority"), (x1, f"ez{i}b", "priority")]
         west += [(x0, f"wz{i}a", "priority"), (x1, f"wz{i}b", "priority")]
-    east = sorted(east) + [(length_m + crossover_m, "JE", "")]
-    west = sorted(west, reverse=True) + [(-crossover_m, "JW", "")]
+    east = sorted(east) + [(length_m + crossover_m, je_e, "")]
+    west = sorted(west, reverse=True) + [(-crossover_m, jw_w, "")]
     e_nodes, e_edges, e_end = _track("e", east, zones)
     w_nodes, w_edges, w_end = _track("w", west, zones)
-    nodes = [
-        ("JW", -crossover_m, y_w / 2, "rail_signal"),
-        ("PW", -crossover_m - pocket_m, y_w / 2, "dead_end"),
-        ("JE", length_m + crossover_m, y_w / 2, "rail_signal"),
-        ("PE", length_m + crossover_m + pocket_m, y_w / 2, "dead_end"),
-    ]
-    nodes += [(i, x, 0.0, k) for i, x, k in e_nodes if i not in ("JW", "JE")]
-    nodes += [(i, x, y_w, k) for i, x, k in w_nodes if i not in ("JW", "JE")]
-    edges = [
-        ("pE", "JE", "PE", TURNOUT_SPEED),
-        ("-pE", "PE", "JE", TURNOUT_SPEED),
-        ("pW", "JW", "PW", TURNOUT_SPEED),
-        ("-pW", "PW", "JW", TURNOUT_SPEED),
-    ]
+    ends = {"JW", "JE", "JWo", "JWi", "JEi", "JEo"}
+    nodes = [(i, x, 0.0, k) for i, x, k in e_nodes if i not in ends]
+    nodes += [(i, x, y_w, k) for i, x, k in w_nodes if i not in ends]
+    routes = {}
+    if scissors:
+        nodes += [
+            ("JEi", length_m + crossover_m, 0.0, "rail_signal"),
+            ("JEo", length_m + crossover_m, y_w, "priority"),
+            ("JWi", -crossover_m, y_w, "rail_signal"),
+            ("JWo", -crossover_m, 0.0, "priority"),
+        ]
+        edges = []
+        for end, x, sign, y_in, y_out in (
+            ("E", length_m + crossover_m, 1, 0.0, y_w),
+            ("W", -crossover_m, -1, y_w, 0.0),
+        ):
+            more_nodes, more_edges, more_routes = _scissors(end, x, sign, y_in, y_out, pocket_m)
+            nodes, edges = nodes + more_nodes, edges + more_edges
+            routes.update(more_routes)
+    else:
+        nodes += [
+            ("JW", -crossover_m, y_w / 2, "rail_signal"),
+            ("PW", -crossover_m - pocket_m, y_w / 2, "dead_end"),
+            ("JE", length_m + crossover_m, y_w / 2, "rail_signal"),
+            ("PE", length_m + crossover_m + pocket_m, y_w / 2, "dead_end"),
+        ]
+        edges = [
+            ("pE", "JE", "PE", TURNOUT_SPEED),
+            ("-pE", "PE", "JE", TURNOUT_SPEED),
+            ("pW", "JW", "PW", TURNOUT_SPEED),
+            ("-pW", "PW", "JW", TURNOUT_SPEED),
+        ]
+        routes = {"pE": ["pE", "-pE"], "pW": ["pW", "-pW"]}
     edges += e_edges + w_edges
     platforms = [(f"S{k + 1:02d}_E", e_end[f"e{k}s"], f"S{k + 1:02d}") for k in range(n)]
     platforms += [(f"S{k + 1:02d}_W", w_end[f"w{k}s"], f"S{k + 1:02d}") for k in range(n)]
-    return nodes, edges, platforms, e_edges, w_edges
+    return nodes, edges, platforms, e_edges, w_edges, routes
 
 
 def write_two_way(
@@ -123,6 +190,8 @@ def write_two_way(
     names: list[str] | None = None,
     crossover_m: float = 100.0,
     terminal_platforms: bool = False,
+    scissors: bool = False,
+    terminal_dwell_s: float | None = None,
 ) -> Path:
     """The line in ``out_dir``; returns it. ``station_x``: the eastbound platforms' far ends
     [m] (default: one every ``spacing_m``, from spacing_m / 2); ``zones``: (x0, x1, speed
@@ -134,7 +203,12 @@ def write_two_way(
     each main track's end to its pocket [m]; ``terminal_platforms``: each pocket is a
     terminal's platform too (``T_E`` on ``pE``, ``T_W`` on ``pW``, ending 10 m before the
     buffer): a platform turnback, a stop where the train reverses, reached from one main
-    track and left to the other over the crossover. Each group departs standing at S01_E, fronts
+    track and left to the other over the crossover; ``scissors``: instead, each end has two
+    terminal platform tracks beyond a scissors crossover (``pE1`` straight on from the
+    incoming track, ``pE2`` across it; ``T_E1``, ``T_E2``), used in turn: by group, by
+    train under ``dynamic``;
+    ``terminal_dwell_s``: the dwell at a terminal platform (default ``dwell_s``). Each
+    group departs standing at S01_E, fronts
     110 m apart. A layout it cannot draw (platforms that do not fit between stations, static
     convoys without a group of two) raises ValueError."""
     out = Path(out_dir)
@@ -156,8 +230,8 @@ def write_two_way(
         )
     if not dynamic and max(groups) < 2:
         raise ValueError("static convoys need a group of 2 trains or more (or dynamic=True)")
-    nodes, edges, platforms, e_edges, w_edges = _network(
-        station_x, length_m, pocket_m, platform_m, zones, crossover_m
+    nodes, edges, platforms, e_edges, w_edges, turns = _network(
+        station_x, length_m, pocket_m, platform_m, zones, crossover_m, scissors
     )
     (out / f"{name}.nod.xml").write_text(
         HEAD
@@ -177,15 +251,28 @@ def write_two_way(
     )
     # Only the turnback moves at the junctions: into the pocket, back at its end (SUMO
     # reverses a train along a turn-around between bidi edges), and out of it.
+    # Each turnback's moves, from the main track in to the other main track out.
+    links = []
+    for turn, (last_in, first_out) in zip(
+        sorted(turns), [(e_edges[-1][0], "w00"), (e_edges[-1][0], "w00"),
+                        (w_edges[-1][0], "e00"), (w_edges[-1][0], "e00")]
+        if scissors else [(e_edges[-1][0], "w00"), (w_edges[-1][0], "e00")], strict=True,
+    ):  # fmt: skip
+        path = [last_in, *turns[turn], first_out]
+        links += list(zip(path[:-1], path[1:], strict=True))
+    # Into a scissors' platform track the route is set from the scissors' entry signal: the
+    # platform's exit signal does not control the way in (uncontrolled), or a train would
+    # be let onto the scissors to wait there for the platform, fouling its diamond.
+    into = {(a, b) for a, b in links if scissors and b in ("pE1", "pE2", "pW1", "pW2")}
     (out / f"{name}.con.xml").write_text(
         HEAD
         + "<connections>\n"
-        + f'    <connection from="{e_edges[-1][0]}" to="pE"/>\n'
-        + '    <connection from="pE" to="-pE"/>\n'
-        + '    <connection from="-pE" to="w00"/>\n'
-        + f'    <connection from="{w_edges[-1][0]}" to="pW"/>\n'
-        + '    <connection from="pW" to="-pW"/>\n'
-        + '    <connection from="-pW" to="e00"/>\n'
+        + "".join(
+            f'    <connection from="{a}" to="{b}"'
+            + (' fromLane="0" toLane="0" uncontrolled="true"' if (a, b) in into else "")
+            + "/>\n"
+            for a, b in dict.fromkeys(links)
+        )
         + "</connections>\n"
     )
     sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
@@ -217,35 +304,30 @@ def write_two_way(
             f'    <trainStop id="{sid}" name="{station}" lane="{edge}_0" '
             f'startPos="{edge_m - 10 - platform_m:g}" endPos="{edge_m - 10:g}"/>\n'
         )
+    terminal_platforms = terminal_platforms or scissors
+    pockets = ["pE1", "pE2", "pW1", "pW2"] if scissors else ["pE", "pW"]
     if terminal_platforms:
         # (netconvert's junction shapes take 1-3 m off each pocket: its track, not pocket_m.)
-        track_m = min(lengths["pE"], lengths["pW"])
+        track_m = min(lengths[p] for p in pockets)
         if track_m < platform_m + 10.0:
             raise ValueError(
                 f"pocket {pocket_m:g} m (a {track_m:g} m track): a terminal platform "
                 f"({platform_m:g} m, for the longest group) and 10 m to the buffer need "
                 f"{platform_m + 10:g} m of track"
             )
-        for sid, edge in (("T_E", "pE"), ("T_W", "pW")):
+        for edge in pockets:
+            sid = "T_" + edge[1:]
             end_m = lengths[edge] - 10
             add.append(
                 f'    <trainStop id="{sid}" name="{sid}" lane="{edge}_0" '
                 f'startPos="{end_m - platform_m:g}" endPos="{end_m:g}"/>\n'
             )
     (out / f"{name}.add.xml").write_text(HEAD + "<additional>\n" + "".join(add) + "</additional>\n")
-    round_trip = east_edges + ["pE", "-pE"] + west_edges + ["pW", "-pW"]
     east_stops = [s for s, _, _ in platforms if s.endswith("_E")]
     west_stops = [s for s, _, _ in platforms if s.endswith("_W")][::-1]
     dwells_s = dwells_s or [dwell_s] * len(station_x)
     dwell = {sid: dwells_s[int(sid[1:3]) - 1] for sid, _, _ in platforms}
-    dwell.update(T_E=dwell_s, T_W=dwell_s)
-    # A trip's calls: out, the east terminal, back, the west terminal (not after the last
-    # trip: its route ends on the west main track).
-    calls = [
-        [*east_stops, *(["T_E"] if terminal_platforms else [])]
-        + [*west_stops, *(["T_W"] if terminal_platforms and trip + 1 < trips else [])]
-        for trip in range(trips)
-    ]
+    dwell.update({"T_" + p[1:]: terminal_dwell_s or dwell_s for p in pockets})
     first = platforms[0][1]  # the edge of S01_E: groups depart standing at its platform
     vehicles, convoys = [], []
     for g, size in enumerate(groups):
@@ -264,8 +346,21 @@ def write_two_way(
             vid = f"c{g:02d}.{k}"
             members.append(vid)
             pos = lengths[first] - 10 - 110 * k
+            # Its turnbacks. A scissors' two platform tracks are used in turn: by group
+            # (a static convoy's trains share one route), by train under dynamic coupling.
+            side = (g + (k if dynamic else 0)) % 2
+            east_turn, west_turn = (pockets[side], pockets[2 + side]) if scissors else pockets
+            round_trip = east_edges + turns[east_turn] + west_edges + turns[west_turn]
+            # A trip's calls: out, the east terminal, back, the west terminal (not after
+            # the last trip: its route ends on the west main track).
+            t_east, t_west = "T_" + east_turn[1:], "T_" + west_turn[1:]
+            calls = [
+                [*east_stops, *([t_east] if terminal_platforms else [])]
+                + [*west_stops, *([t_west] if terminal_platforms and trip + 1 < trips else [])]
+                for trip in range(trips)
+            ]
             # From S01_E's edge; the last trip ends on the west main track.
-            route = (round_trip * trips)[round_trip.index(first) : -2]
+            route = (round_trip * trips)[round_trip.index(first) : -len(turns[west_turn])]
             body = "".join(
                 f'        <stop busStop="{s}" duration="{dwell[s]:g}"{_until(s, trip)}/>\n'
                 for trip in range(trips)
@@ -412,6 +507,7 @@ def main(argv: list[str]) -> int:
     p.add_argument("--dynamic", action="store_true")
     p.add_argument("--crossover", type=float, default=100.0)
     p.add_argument("--terminal-platforms", action="store_true")
+    p.add_argument("--scissors", action="store_true", help="two terminal platforms an end")
     p.add_argument(
         "--metro-line", action="store_true", help="the flagship, sumo_scenarios/metro_line"
     )
@@ -423,7 +519,7 @@ def main(argv: list[str]) -> int:
         write_two_way(
             a.dir, a.stations, a.spacing, a.pocket, tuple(a.groups), a.headway, a.trips,
             policy=a.policy, dynamic=a.dynamic, crossover_m=a.crossover,
-            terminal_platforms=a.terminal_platforms,
+            terminal_platforms=a.terminal_platforms, scissors=a.scissors,
         )
     )  # fmt: skip
     return 0

@@ -817,6 +817,12 @@ MUTANTS = [
            "a convoy formed again never closes up: its leader leaves each platform before its "
            "followers come",
            tests=("tests/test_sumo_turnbacks.py",)),
+    Mutant("scissors-platform-signal-lets-trains-onto-the-diamond", "tools/make_two_way.py",
+           "    into = {(a, b) for a, b in links if scissors and b in (\"pE1\", \"pE2\", \"pW1\", "
+           "\"pW2\")}",
+           "    into = set()",
+           "a train is let onto a scissors crossover to wait there for its platform",
+           tests=("tests/test_sumo_turnbacks.py",)),
 ]
 # fmt: on
 
