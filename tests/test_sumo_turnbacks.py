@@ -18,6 +18,8 @@ import pandas as pd
 import pytest
 from conftest import run_python_json
 
+from vc_traci.sumo.holds import MIN_DWELL_SHARE
+
 ROOT = Path(__file__).resolve().parents[1]
 
 CHILD = """
@@ -419,16 +421,17 @@ def test_a_pocket_too_short_for_the_convoy_is_a_load_error(tmp_path, capsys):
 
 def test_a_follower_late_for_a_short_shared_dwell_is_waited_for(tmp_path):
     """Dwells of 5 s, convoys of 3: the third train comes to rest on the platform after its
-    leader's own dwell is over. The leader waits for it, and it gets its own dwell from its
-    own arrival. (Before: it dwelt as one with a leader that had left and ran through the
-    platform: 84 of 120 stops made, SUMO alone 120; found by a generated line.)"""
+    leader's own dwell is over. The leader waits for it, and every follower dwells at least
+    half its own dwell from its own arrival (holds.MIN_DWELL_SHARE). (Before: it dwelt as
+    one with a leader that had left and ran through the platform: 84 of 120 stops made,
+    SUMO alone 120; found by a generated line.)"""
     folder = _line(tmp_path, "line", groups=(3, 3), headway_s=150.0, dwell_s=5.0)
     s = _run(folder, tmp_path / "vc")
     alone = _run(folder, tmp_path / "alone", vc=False)
     _assert_safe(s)
     stops = pd.read_csv(tmp_path / "vc" / "stations.csv")
     assert len(stops) == len(pd.read_csv(tmp_path / "alone" / "stations.csv")) == 120
-    assert stops["dwell"].min() >= 5.0 - 0.2, stops.sort_values("dwell").head()
+    assert stops["dwell"].min() >= MIN_DWELL_SHARE * 5.0 - 0.2, stops.sort_values("dwell").head()
     assert alone["collisions"] == 0
 
 
@@ -468,3 +471,18 @@ def test_a_scissors_crossover_turns_trains_back_at_two_terminal_platforms(tmp_pa
         assert s["couplings"] > 0
     else:
         assert (t["convoy_turnbacks"], t["reversed_couplings"]) == (12, 12)
+
+
+def test_a_follower_released_as_it_brakes_for_a_call_keeps_the_call(tmp_path):
+    """Dynamic coupling, platform turnbacks, 200 s headways, 3 round trips: a follower is
+    released for its predecessor's turnback while it brakes for S01_W on the stopping law's
+    curve, its braking distance just that far from the stop point. It gets that call back
+    as a SUMO stop. (Before: a call counted only beyond its braking distance plus 1 m, so it
+    was dropped and SUMO ran the train through S01_W: 171 of 175 stops; found by a helper.)"""
+    folder = _line(tmp_path, "line", groups=(2, 1, 2), headway_s=200.0, trips=3,
+                   policy="train", dynamic=True, terminal_platforms=True,
+                   pocket_m=243.0)  # fmt: skip
+    s = _run(folder, tmp_path / "vc")
+    _assert_safe(s)
+    stops = pd.read_csv(tmp_path / "vc" / "stations.csv")
+    assert len(stops) == 5 * 35  # 5 trains, 35 calls each

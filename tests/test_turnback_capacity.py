@@ -155,3 +155,39 @@ def test_a_long_pocket_against_sumo(tmp_path, mode, place, kind):
     cap = name_tied_bottleneck(cap, places, b)
     assert (cap["bottleneck"], cap["bottleneck_kind"]) == (place, kind)
     assert cap["trains_per_h"] == pytest.approx(b["trains_per_h"], rel=0.05)
+
+
+@pytest.mark.parametrize("mode", ["fixed_block", "virtual_coupling"])
+def test_a_platform_turnback_against_sumo(tmp_path, mode):
+    """A terminal platform on the reversing track with a 120 s dwell (a platform turnback):
+    each train (under VC each convoy of 3, turning back as one) runs in, dwells there,
+    reverses and runs out; the platform is taken until it has left, so its cycle is the
+    turnback's, which binds. Theory (the dwell included; before, it was computed as a pocket
+    without one) against the saturated run: within 5 %, the turnback named."""
+    sys.path.insert(0, str(ROOT / "tools"))
+    try:
+        from make_two_way import write_two_way
+    finally:
+        sys.path.remove(str(ROOT / "tools"))
+    folder = write_two_way(
+        tmp_path / "line", stations=4, groups=(3,), trips=1, policy="convoy", dwell_s=20.0,
+        terminal_platforms=True, terminal_dwell_s=120.0,
+    )  # fmt: skip
+    scenario = load_scenario(folder)
+    if mode == "virtual_coupling":
+        scenario = replace(scenario, station_policy=station_policy_for("train", 3))
+    sat = write_saturated_scenario(
+        scenario, tmp_path / "sat", mode, 6, convoy_size=3, platforms="train"
+    )
+    summary = run_in_child(str(sat), str(tmp_path / "run"), mode)
+    assert summary["collisions"] == 0
+    table = th.station_headways(sat, mode)
+    b = th.bottleneck(table)
+    assert (b["station"], b["kind"]) == ("pE", "turnback")
+    assert "dwells 120 s at T_E" in b["binding"] or "dwell 120 s at T_E" in b["binding"]
+    t_e = table[table.station == "T_E"].iloc[0]
+    assert t_e.cycle_s == b["cycle_s"]
+    places, cap, _, _ = measure(tmp_path / "run", mode, 6)
+    cap = name_tied_bottleneck(cap, places, b)
+    assert (cap["bottleneck"], cap["bottleneck_kind"]) == ("pE", "turnback")
+    assert cap["trains_per_h"] == pytest.approx(b["trains_per_h"], rel=0.05)

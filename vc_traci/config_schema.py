@@ -460,7 +460,9 @@ KEYS = KEYS + (
         "train",
         "where a predecessor reverses (a pocket, a platform turnback): `train`: its follower "
         "is released before the signal that protects the reversing track, each train turns "
-        "back on its own under the line's signalling, and the convoy couples again after it; "
+        "back on its own under the line's signalling, and the convoy couples again after it "
+        "(a static convoy closes up at the first platform after it, its leader holding there "
+        "for its trains); "
         "`convoy` (static convoys): the whole convoy enters the pocket, which must hold it, "
         "stops, reverses, and leaves as one in reversed order (the last train in leads)",
         choices=TURNBACK_POLICIES,

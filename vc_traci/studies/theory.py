@@ -382,7 +382,12 @@ def read_legs(folder: str | Path) -> list[Line]:
             approach_end = prev_leg["starts"][before] + net.lanes[f"{before}_0"][0]
             if before == edges[lo - 1]:  # the route starts on the pocket
                 approach_end = 0.0
-            reversed_front = _reversed_front_m(legs[-1], approach_end)
+            terminal = terminal_platform(legs[-1], approach_end)
+            reversed_front = (
+                _reversed_front_m(legs[-1], approach_end)
+                if terminal is None
+                else legs[-1].length - terminal.end + physics.length_m
+            )
         legs.append(
             Line(
                 length=leg["length"],
@@ -411,6 +416,13 @@ def read_legs(folder: str | Path) -> list[Line]:
     for leg in legs:
         leg.leaves_at_m = min(leg.leaves_at_m, leg.length)
     return legs
+
+
+def terminal_platform(approach: Line, approach_end_m: float) -> Station | None:
+    """The platform of ``approach`` on the track its route reverses on (a platform
+    turnback: the train dwells there, then reverses where it stopped), if any."""
+    on = [st for st in approach.stations if st.start >= approach_end_m - POSITION_EPS]
+    return on[-1] if on else None
 
 
 def _reversed_front_m(approach: Line, approach_end_m: float) -> float:
@@ -925,9 +937,12 @@ def independent_turnback_cycle(into: Line, out: Line) -> tuple[float, str]:
     the start of a step). The way beyond the junction is taken as clear: a station or block
     beyond it that holds trains longer is its own row of the table."""
     ph, dt = into.physics, into.step_s
+    terminal = terminal_platform(into, out.approach_end_m)
     x, v, t = out.approach_end_m - STOPLINE_GAP_M, 0.0, 0.0
     while v > HALTING_MPS or t == 0.0:
-        if x - ph.length_m >= out.approach_end_m:
+        if terminal is not None:  # to its stop at the terminal platform
+            v = _leader_speed(into, x, v, terminal.end)
+        elif x - ph.length_m >= out.approach_end_m:
             v = ph.min_next_speed(v, dt)
         else:
             v = _leader_speed(into, x, v)
@@ -935,6 +950,8 @@ def independent_turnback_cycle(into: Line, out: Line) -> tuple[float, str]:
         t += dt
         if t > 3600.0:
             return math.nan, "never halts in the pocket"
+    if terminal is not None:
+        t += terminal.dwell_s  # its dwell at the terminal platform
     t += dt  # the reversal
     halt = x
     x, v = into.length - x + ph.length_m, 0.0
@@ -942,9 +959,13 @@ def independent_turnback_cycle(into: Line, out: Line) -> tuple[float, str]:
         v = _leader_speed(out, x, v)
         x += v * dt
         t += dt
+    stand = (
+        f"halts {halt - out.approach_end_m:.1f} m in"
+        if terminal is None
+        else f"dwells {terminal.dwell_s:g} s at {terminal.id}"
+    )
     return t + dt, (
-        f"run into {out.turnback} (halts {halt - out.approach_end_m:.1f} m in), reverse, "
-        "run out until the rear clears the junction"
+        f"run into {out.turnback} ({stand}), reverse, run out until the rear clears the junction"
     )
 
 
@@ -974,8 +995,9 @@ def convoy_turnback_cycle(into: Line, out: Line, size: int) -> tuple[float, str]
         ctl = FollowerController(cparams, fparams, [length] * nf, [tp.emergency_brake] * nf)
         return FollowerStep(ctl, T2TChannel(nf, dt))
 
-    def run(line, x, stop_at, done, t):
-        v, a = np.zeros(size), np.zeros(size)
+    def run(line, x, stop_at, done, t, v=None, a=None):
+        v = np.zeros(size) if v is None else v
+        a = np.zeros(size) if a is None else a
         fstep = stepper()
         while not done(x, v, t):
             vn = v.copy()
@@ -987,24 +1009,36 @@ def convoy_turnback_cycle(into: Line, out: Line, size: int) -> tuple[float, str]
             x = x + v * dt
             t += dt
             if t > 7200.0:
-                return x, math.nan
-        return x, t
+                return x, math.nan, v, a
+        return x, t, v, a
 
     pocket_end = into.length - POCKET_END_M
     x = np.array([out.approach_end_m - STOPLINE_GAP_M - k * (length + d0) for k in range(size)])
+    v = a = None
+    terminal = terminal_platform(into, out.approach_end_m)
+    if terminal is not None:  # the leader's dwell at the terminal platform first
+        x, t, v, a = run(into, x, terminal.end, lambda x, v, t: v[0] < HALTING_MPS and t > 0.0, 0.0)
+        if t == t:
+            until = t + terminal.dwell_s
+            x, t, v, a = run(into, x, terminal.end, lambda x, v, t: t >= until - 1e-9, t, v, a)
+        if t != t:
+            return math.nan, f"the convoy never dwells at {terminal.id}"
+    else:
+        t = 0.0
 
     def standing(x, v, t):
         return abs(pocket_end - x[0]) < POSITION_EPS and (v < HALTING_MPS).all()
 
-    x, t = run(into, x, pocket_end, standing, 0.0)
+    x, t, v, a = run(into, x, pocket_end, standing, t, v, a)
     if t != t:
         return math.nan, "the convoy never stands in the pocket"
     t += size * dt  # the reversals, last in first, one a step
     x = (into.length - x + length)[::-1]  # the last train in leads
-    x, t = run(out, x, None, lambda x, v, t: x[-1] - length >= out.junction_exit_m, t)
+    x, t, _, _ = run(out, x, None, lambda x, v, t: x[-1] - length >= out.junction_exit_m, t)
+    stand = "stand" if terminal is None else f"dwell {terminal.dwell_s:g} s at {terminal.id}"
     return t + dt, (
-        f"{size} trains run into {out.turnback} as one, stand, reverse last in first out and "
-        "run out until the last rear clears the junction"
+        f"{size} trains run into {out.turnback} as one, {stand}, reverse last in first out "
+        "and run out until the last rear clears the junction"
     )
 
 
@@ -1035,7 +1069,18 @@ def station_headways(folder: str | Path, mode: str, signalling: str = "fixed_blo
     legs = read_legs(folder)
     for j, line in enumerate(legs):
         if j:
-            rows.append(_turnback_row(legs[j - 1], line, mode))
+            row = _turnback_row(legs[j - 1], line, mode)
+            rows.append(row)
+            # A terminal platform on the reversing track is taken until its train has
+            # reversed and left: its cycle is the turnback's.
+            terminal = terminal_platform(legs[j - 1], line.approach_end_m)
+            for k, r in enumerate(rows):
+                if terminal is not None and r["station"] == terminal.id and r["kind"] == "station":
+                    rows[k] = _row(
+                        terminal.id, "station", r["position_m"], row["cycle_s"],
+                        row["trains_per_cycle"], math.nan,
+                        f"platform turnback: the cycle of {line.turnback}",
+                    )  # fmt: skip
         rows += _station_rows(line, mode, signalling, stations)
     return pd.DataFrame(rows)
 
@@ -1103,8 +1148,12 @@ def _station_rows(line: Line, mode: str, signalling: str, stations=None) -> list
 
 def bottleneck(table) -> dict:
     """The place (station or turnback) with the fewest trains per hour: the line's capacity
-    in saturation."""
-    row = table.loc[table["trains_per_h"].idxmin()]
+    in saturation. A turnback tied with a station (a terminal platform on the reversing
+    track has the turnback's cycle) is named."""
+    low = table["trains_per_h"].min()
+    tied = table[table["trains_per_h"] <= low + 1e-9]
+    turnbacks = tied[tied["kind"] == "turnback"] if "kind" in tied else tied.iloc[:0]
+    row = (turnbacks if len(turnbacks) else tied).iloc[0]
     return {
         "station": row["station"],
         "kind": row.get("kind", "station"),

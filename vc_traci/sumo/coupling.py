@@ -15,7 +15,6 @@ from ..errors import ConfigError
 from .rail_rules import (
     SPEED_MODE_COMMANDED,
     SPEED_MODE_SUMO,
-    STOP_LINE_M,
     release_distance_m,
 )
 from .stop_plans import NO_UNTIL
@@ -217,7 +216,10 @@ class Coupling:
         pos, v = float(self.vc.readings.position[i]), float(self.vc.readings.speed[i])
         api.vehicle.setSpeed(f, -1.0)
         api.vehicle.setSpeedMode(f, SPEED_MODE_SUMO)
-        reach = pos + v * v / (2.0 * self.vc.fleet.train_of[f].service_brake) + STOP_LINE_M
+        # (Its braking distance at SB, exactly: a follower released as it brakes for its
+        # next call on the stopping law's curve is just that far from it. SUMO refuses a
+        # stop it cannot brake for, with a warning.)
+        reach = pos + v * v / (2.0 * self.vc.fleet.train_of[f].service_brake)
         remaining = list(self.vc.plans.stop_ids.get(f, []))
         dwelling = self.vc.plans.dwelling(f)
         first = []

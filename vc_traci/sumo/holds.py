@@ -4,10 +4,12 @@ Under ``station_policy = "convoy"`` a static convoy dwells as one: its followers
 their leader and leave with it. The leader (SUMO drives it) holds at its stop, its SUMO stop
 extended, in two cases:
 
-- *A follower late for the shared dwell.* A follower that has not come to rest on the
-  platform when its leader's own dwell ends (short dwells, long convoys: on a line with 5 s
-  dwells the third train of each convoy ran through 36 of 120 platforms) is waited for,
-  and then gets its own dwell from its own arrival.
+- *A follower late for the shared dwell.* Each follower dwelling as one with its leader
+  dwells at least ``MIN_DWELL_SHARE`` of its own timetabled dwell from its own arrival: one
+  still running in when its leader's own dwell ends (short dwells, long convoys: on a line
+  with 5 s dwells the third train of each convoy ran through 36 of 120 platforms), or come
+  just before, is waited for. One that stands short of the platform (the train ahead of it
+  stands, its gap opened for a release, say) is not: waiting would not bring it.
 - *A convoy formed again after a* ``coupling.turnback = "train"`` *turnback.* Each train turns
   back on its own, so the convoy forms again (``coupling``) at whatever gap the turnback
   left: one turnback headway a train, often 300-500 m. A follower formed again keeps its own
@@ -17,8 +19,10 @@ extended, in two cases:
   From then on the follower dwells as one with its convoy. Never on the track the leader
   reverses on: the others must come onto it after it.
 
-A train that stands still for ``STUCK_S`` without dwelling (held at a signal, say) is not
-waited for any longer (logged): a leader never holds for good.
+A train formed again that stands still for ``STUCK_S`` without dwelling (held at a signal,
+say) is not waited for any longer, and a leader holds at most ``HOLD_MAX_S`` beyond its own
+dwell at a stop (both logged): a leader never holds for good. (A follower formed again that
+was not waited for keeps its own calls: it makes them, and closes up later.)
 """
 
 from __future__ import annotations
@@ -32,6 +36,8 @@ from .stop_plans import AT_PLATFORM_M
 _log = logging.getLogger(__name__)
 HOLD_S = 1e6  # a held leader's stop [s]: ended by the listener (below turnback.WAIT_S / 2)
 STUCK_S = 60.0  # a follower at rest this long, not dwelling, is not waited for [s]
+HOLD_MAX_S = 600.0  # a leader holds at most this long beyond its own dwell at a stop [s]
+MIN_DWELL_SHARE = 0.5  # a follower dwelling as one dwells at least this share of its own
 AT_REST_MPS = 0.1
 
 
@@ -46,7 +52,8 @@ class ConvoyHolds:
         self.held: dict[str, tuple[str, float]] = {}
         self._closing: dict[str, int] = {}  # follower -> index of the call it closes up at
         self._still_since: dict[str, float] = {}
-        self._late: dict[str, float] = {}  # follower -> when it came, late for the dwell [s]
+        self._came: dict[str, float] = {}  # follower -> when it came to rest on the platform
+        self._gave_up: set[str] = set()  # leaders that held HOLD_MAX_S at their stop
         self._standing: dict[str, tuple[str | None, float]] = {}  # leader -> (station, own end)
         self._heads_for: list | None = None  # the follower table the heads are of
         self._head_cols = np.zeros(0, dtype=bool)
@@ -63,7 +70,7 @@ class ConvoyHolds:
         self.forming.discard(f)
         self._closing.pop(f, None)
         self._still_since.pop(f, None)
-        self._late.pop(f, None)
+        self._came.pop(f, None)
 
     def update(self) -> None:
         """Each step, before the control step: which leaders hold, and who closed up."""
@@ -115,10 +122,23 @@ class ConvoyHolds:
         for f in closed:
             self.forget(f)
             plans.own_dwell.discard(f)
-            self._late[f] = -np.inf  # its dwell here is made: it is late for nothing
+            self._came[f] = -np.inf  # its dwell here is made
             self.closed_up += 1
         if closed:
             plans.on_followers()
+        for head in [h for h in self._gave_up if h not in due]:
+            self._gave_up.discard(head)  # (it has left, or nobody is due any more)
+        for head, station in list(due.items()):
+            if head in self._gave_up:
+                del due[head]
+            elif head in self.held and vc.time_s - self.held[head][1] > HOLD_MAX_S:
+                _log.warning(
+                    "%s has held at %s for %.0f s beyond its own dwell for its convoy's "
+                    "trains: it leaves without them (t = %.1f s)",
+                    head, station, HOLD_MAX_S, vc.time_s,
+                )  # fmt: skip
+                self._gave_up.add(head)
+                del due[head]
         for head, station in due.items():
             if head not in self.held:
                 left_s = api.vehicle.getStops(head, 1)[0].duration
@@ -155,13 +175,16 @@ class ConvoyHolds:
                     else (None, np.inf)
                 )
             station, own_end_s = self._standing[head]
-            if station is None or (
-                vc.time_s + vc.dt_s < own_end_s - 1e-6 and head not in self.held
-            ):
+            if station is None:
                 continue
-            for f in self._chain(head):
-                if self._waits_for(f, station, head in self.held):
-                    due[head] = station
+            # (Every step: when each follower came to rest on the platform.)
+            leaves_s = max(
+                [own_end_s] + [self._leaves_after(f, station) for f in self._chain(head)]
+            )
+            # Its own dwell ends by the next step, and a follower is not ready: it holds.
+            ends = vc.time_s + vc.dt_s >= own_end_s - 1e-6
+            if ends and vc.time_s + vc.dt_s < leaves_s - 1e-6:
+                due[head] = station
 
     def _chain(self, head: str):
         """The followers coupled behind ``head``, in order, that dwell as one with it."""
@@ -173,10 +196,11 @@ class ConvoyHolds:
                 yield f
             v = f
 
-    def _waits_for(self, f: str, station: str, holding: bool) -> bool:
-        """Must f's leader, about to leave ``station`` (``holding``: holding there already),
-        wait for f: to come to rest on the platform, then, come after the leader's own dwell
-        was over, to make its own dwell there?"""
+    def _leaves_after(self, f: str, station: str) -> float:
+        """The earliest time [s] f's leader, standing at ``station``, may leave for f: inf
+        while f still comes to the platform; once f is at rest on it, MIN_DWELL_SHARE of
+        f's own dwell after it came; -inf for a follower that calls there not, or stands
+        short of the platform (the train ahead of it stands: waiting would not bring it)."""
         vc, fleet = self.vc, self.vc.fleet
         i = fleet.row_of[f]
         pos, speed = float(vc.readings.position[i]), float(vc.readings.speed[i])
@@ -189,16 +213,16 @@ class ConvoyHolds:
             None,
         )
         if call is None:
-            return False  # no call of its own here
+            return -np.inf  # no call of its own here
         # At the platform: at rest with its front on it, as the stations table counts a stop.
-        if speed >= AT_REST_MPS or pos < call.start_m - AT_PLATFORM_M:
-            self._late.pop(f, None)
-            return not self._stuck(f)  # still coming
-        if f not in self._late:
-            if not holding:
-                return False  # it came in time: it dwells as one with its leader
-            self._late[f] = vc.time_s
-        return vc.time_s < self._late[f] + call.dwell_s
+        on = pos >= call.start_m - AT_PLATFORM_M
+        if speed >= AT_REST_MPS:
+            self._came.pop(f, None)
+            return np.inf if not on or pos < call.end_m else -np.inf  # still coming
+        if not on:
+            return -np.inf
+        came_s = self._came.setdefault(f, vc.time_s)
+        return came_s + MIN_DWELL_SHARE * call.dwell_s
 
     def _head(self, v: str) -> str | None:
         """The leader of v's convoy (SUMO drives it), through the trains still to couple
