@@ -136,15 +136,19 @@ def plot_train_graph(
                 ts.append(r.time / 60.0)
                 xs.append(g["x"].iloc[k] / 1000.0)
         ax.scatter(ts, xs, marker="<", s=14, color="0.25", zorder=3, label=f"reversal ({len(ts)})")
+    labels: dict[tuple[bool, float], list[str]] = {}
     for k, (sid, at_m) in enumerate(stations):
         ax.axhline(at_m / 1000.0, color="0.6", lw=0.5, ls=":")
         # Two directions: the platforms of the way back (the second half of them in route
-        # order) labelled at the right, the others at the left.
+        # order) labelled at the right, the others at the left; platforms side by side (a
+        # terminal's two tracks) in one label.
         right = reverses and k >= len(stations) / 2
+        labels.setdefault((bool(right), round(float(at_m))), []).append(sid)
+    for (right, at_m), ids in labels.items():
         ax.text(
             1.0 if right else 0.0,
             at_m / 1000.0,
-            sid,
+            "/".join(dict.fromkeys(ids)),
             fontsize=7,
             va="bottom",
             ha="right" if right else "left",
