@@ -52,7 +52,7 @@ class ConvoyHolds:
         self.held: dict[str, tuple[str, float]] = {}
         self._closing: dict[str, int] = {}  # follower -> index of the call it closes up at
         self._still_since: dict[str, float] = {}
-        self._came: dict[str, float] = {}  # follower -> when it came to rest on the platform
+        self._dwelt: set[str] = set()  # followers closed up: their dwell here is made
         self._gave_up: set[str] = set()  # leaders that held HOLD_MAX_S at their stop
         self._standing: dict[str, tuple[str | None, float]] = {}  # leader -> (station, own end)
         self._heads_for: list | None = None  # the follower table the heads are of
@@ -70,7 +70,7 @@ class ConvoyHolds:
         self.forming.discard(f)
         self._closing.pop(f, None)
         self._still_since.pop(f, None)
-        self._came.pop(f, None)
+        self._dwelt.discard(f)
 
     def update(self) -> None:
         """Each step, before the control step: which leaders hold, and who closed up."""
@@ -122,7 +122,7 @@ class ConvoyHolds:
         for f in closed:
             self.forget(f)
             plans.own_dwell.discard(f)
-            self._came[f] = -np.inf  # its dwell here is made
+            self._dwelt.add(f)  # its dwell here is made: late for nothing
             self.closed_up += 1
         if closed:
             plans.on_followers()
@@ -162,11 +162,10 @@ class ConvoyHolds:
             )
         rows = fleet.p_rows[self._head_cols] if len(self._head_cols) else fleet.p_rows[:0]
         rows = rows[rows >= 0]  # (-1: not on the network)
-        at_rest = set(rows[vc.readings.speed[rows] < AT_REST_MPS].tolist())
-        for head in [h for h in self._standing if fleet.row_of.get(h) not in at_rest]:
+        at_rest = [fleet.ids[i] for i in sorted(set(rows[vc.readings.speed[rows] < AT_REST_MPS]))]
+        for head in self._standing.keys() - set(at_rest):
             del self._standing[head]  # it left
-        for i in sorted(at_rest):
-            head = fleet.ids[i]
+        for head in at_rest:
             if head not in self._standing or self._standing[head][0] is None:
                 stops = api.vehicle.getStops(head, 1) if api.vehicle.isStopped(head) else ()
                 self._standing[head] = (
@@ -175,15 +174,14 @@ class ConvoyHolds:
                     else (None, np.inf)
                 )
             station, own_end_s = self._standing[head]
-            if station is None:
+            # Looked at when its own dwell ends (by the next step), and while it holds.
+            ends = vc.time_s + vc.dt_s >= own_end_s - 1e-6
+            if station is None or not (ends or head in self.held):
                 continue
-            # (Every step: when each follower came to rest on the platform.)
             leaves_s = max(
                 [own_end_s] + [self._leaves_after(f, station) for f in self._chain(head)]
             )
-            # Its own dwell ends by the next step, and a follower is not ready: it holds.
-            ends = vc.time_s + vc.dt_s >= own_end_s - 1e-6
-            if ends and vc.time_s + vc.dt_s < leaves_s - 1e-6:
+            if vc.time_s + vc.dt_s < leaves_s - 1e-6:  # a follower not ready: it holds
                 due[head] = station
 
     def _chain(self, head: str):
@@ -217,11 +215,12 @@ class ConvoyHolds:
         # At the platform: at rest with its front on it, as the stations table counts a stop.
         on = pos >= call.start_m - AT_PLATFORM_M
         if speed >= AT_REST_MPS:
-            self._came.pop(f, None)
+            self._dwelt.discard(f)
             return np.inf if not on or pos < call.end_m else -np.inf  # still coming
-        if not on:
+        if not on or f in self._dwelt:
             return -np.inf
-        came_s = self._came.setdefault(f, vc.time_s)
+        # (SUMO's waiting time: how long it has been below 0.1 m/s, i.e. at rest here.)
+        came_s = vc.time_s - vc.api.vehicle.getWaitingTime(f)
         return came_s + MIN_DWELL_SHARE * call.dwell_s
 
     def _head(self, v: str) -> str | None:
