@@ -52,7 +52,6 @@ class ConvoyHolds:
         self.held: dict[str, tuple[str, float]] = {}
         self._closing: dict[str, int] = {}  # follower -> index of the call it closes up at
         self._still_since: dict[str, float] = {}
-        self._dwelt: set[str] = set()  # followers closed up: their dwell here is made
         self._gave_up: set[str] = set()  # leaders that held HOLD_MAX_S at their stop
         self._standing: dict[str, tuple[str | None, float]] = {}  # leader -> (station, own end)
         self._heads_for: list | None = None  # the follower table the heads are of
@@ -70,7 +69,6 @@ class ConvoyHolds:
         self.forming.discard(f)
         self._closing.pop(f, None)
         self._still_since.pop(f, None)
-        self._dwelt.discard(f)
 
     def update(self) -> None:
         """Each step, before the control step: which leaders hold, and who closed up."""
@@ -122,7 +120,6 @@ class ConvoyHolds:
         for f in closed:
             self.forget(f)
             plans.own_dwell.discard(f)
-            self._dwelt.add(f)  # its dwell here is made: late for nothing
             self.closed_up += 1
         if closed:
             plans.on_followers()
@@ -215,11 +212,11 @@ class ConvoyHolds:
         # At the platform: at rest with its front on it, as the stations table counts a stop.
         on = pos >= call.start_m - AT_PLATFORM_M
         if speed >= AT_REST_MPS:
-            self._dwelt.discard(f)
             return np.inf if not on or pos < call.end_m else -np.inf  # still coming
-        if not on or f in self._dwelt:
+        if not on:
             return -np.inf
-        # (SUMO's waiting time: how long it has been below 0.1 m/s, i.e. at rest here.)
+        # (SUMO's waiting time: how long it has been below 0.1 m/s, i.e. at rest here; a
+        # follower that just closed up has dwelt its own full dwell by it.)
         came_s = vc.time_s - vc.api.vehicle.getWaitingTime(f)
         return came_s + MIN_DWELL_SHARE * call.dwell_s
 
